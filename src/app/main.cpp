@@ -1,0 +1,62 @@
+// drumroll: the command line. `run` a scenario, `check` it without running.
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+
+#include "run/run.hpp"
+#include "scenario/input_error.hpp"
+#include "scenario/scenario.hpp"
+
+namespace {
+
+std::vector<drumroll::Override> parse_overrides(const std::vector<std::string>& sets) {
+  std::vector<drumroll::Override> out;
+  for (const std::string& kv : sets) {
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos || eq == 0)
+      throw drumroll::InputError("--set " + kv + ": expected key=value, e.g. contact.friction=0.3");
+    out.push_back({kv.substr(0, eq), kv.substr(eq + 1)});
+  }
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"drumroll: DEM solver for tumbling granular-flow dampers"};
+  app.require_subcommand(1);
+  std::string scenario, out_dir;
+  std::vector<std::string> sets;
+  int threads = 0;
+  bool profile = false, quiet = false;
+
+  CLI::App* run = app.add_subcommand("run", "run a scenario");
+  run->add_option("scenario", scenario, "scenario file (TOML)")->required();
+  run->add_option("--out", out_dir, "output folder (default: [output] dir, else out/<scenario>)");
+  run->add_option("--set", sets, "override a scenario key: --set contact.friction=0.3 (repeatable)");
+  run->add_option("--threads", threads, "OpenMP threads (default: all cores)");
+  run->add_flag("--profile", profile, "print where the time went, by phase");
+  run->add_flag("--quiet", quiet, "no progress lines");
+
+  CLI::App* check = app.add_subcommand("check", "validate a scenario without running it");
+  check->add_option("scenario", scenario, "scenario file (TOML)")->required();
+  check->add_option("--set", sets, "override a scenario key (repeatable)");
+
+  CLI11_PARSE(app, argc, argv);
+  try {
+    const drumroll::Scenario s = drumroll::load_scenario(scenario, parse_overrides(sets));
+    if (check->parsed()) {
+      std::cout << scenario << ": ok\n";
+      return 0;
+    }
+    drumroll::RunOptions opt;
+    opt.out_dir = out_dir, opt.threads = threads, opt.profile = profile, opt.quiet = quiet;
+    return drumroll::run_scenario(s, opt).exit_code();
+  } catch (const drumroll::InputError& e) {
+    std::cerr << "drumroll: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "drumroll: error: " << e.what() << "\n";
+    return 1;
+  }
+}

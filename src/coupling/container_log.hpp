@@ -1,0 +1,41 @@
+#pragma once
+// Records the container's motion: every step into run.h5 (/container), every 20 ms into
+// kinematics.csv (t, vx, vy, omega: the format prescribed runs replay), and watches for the stop.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "coupling/container_motion.hpp"
+#include "io/run_output.hpp"
+#include "scenario/scenario.hpp"
+
+namespace drumroll::coupling {
+
+class ContainerLog {
+ public:
+  ContainerLog(io::AppendableTable* table, const StopDef& stop, double dt);
+  void record(double t, const ContainerSample& c);
+  void write_kinematics_csv(const std::string& path) const;
+
+  bool stopped() const { return stop_time_.has_value(); }
+  std::optional<double> stop_time() const { return stop_time_; }
+  // Distance rolled along the floor from the ramp's foot (x = 0) at the stop.
+  std::optional<double> stopping_distance() const { return stop_x_; }
+  const ContainerSample& last() const { return last_; }
+  double max_speed() const { return max_speed_; }
+  std::optional<double> foot_time() const { return foot_time_; }
+
+  static constexpr double kCsvInterval = 0.02;  // [s], as the paper's measured trace
+
+ private:
+  io::AppendableTable* table_;
+  StopDef stop_;
+  double dt_;
+  std::vector<std::array<double, 4>> csv_;
+  double next_csv_ = 0.0;
+  std::optional<double> below_since_, stop_time_, stop_x_, foot_time_;
+  ContainerSample last_;
+  double max_speed_ = 0;
+};
+
+}  // namespace drumroll::coupling

@@ -1,0 +1,34 @@
+#pragma once
+// Uniform grid of cubic cells over the particles' bounding box, filled by counting sort.
+// Used for the O(N) pair search and for spatially sorting particles (cache locality).
+#include <cstdint>
+#include <vector>
+
+#include "dem/math.hpp"
+
+namespace drumroll::dem {
+
+class CellGrid {
+ public:
+  // Cells of edge >= min_cell; the edge grows if the box would need more than max_cells cells
+  // (a lone grain far from the rest must not allocate a huge grid).
+  void build(const std::vector<Vec3>& x, double min_cell, std::size_t max_cells);
+
+  double cell_size() const { return h_; }
+  const Eigen::Vector3i& dims() const { return dims_; }
+  int cell_of(const Vec3& p) const;
+  Eigen::Vector3i coords_of(const Vec3& p) const;
+  int index(int cx, int cy, int cz) const { return (cz * dims_.y() + cy) * dims_.x() + cx; }
+
+  // Particles of cell c: sorted_[start_[c] .. start_[c+1]).
+  const std::vector<std::int32_t>& start() const { return start_; }
+  const std::vector<std::int32_t>& sorted() const { return sorted_; }
+
+ private:
+  Vec3 lo_ = Vec3::Zero();
+  double h_ = 1.0;
+  Eigen::Vector3i dims_ = Eigen::Vector3i::Ones();
+  std::vector<std::int32_t> start_, sorted_, cell_;
+};
+
+}  // namespace drumroll::dem

@@ -1,0 +1,36 @@
+#pragma once
+// Per-contact state kept across steps, aligned with the candidate lists it belongs to.
+#include <cstdint>
+#include <vector>
+
+#include "dem/math.hpp"
+
+namespace drumroll::dem {
+
+// History of one candidate contact: the tangential spring and the overlap of the last step.
+struct ContactHistory {
+  Vec3 xi = Vec3::Zero();  // tangential spring displacement of i relative to its partner [m]
+  double overlap = 0.0;    // overlap at the last force evaluation, 0 if apart [m]
+};
+
+// What a particle-particle entry contributed this step, read back by the per-particle gather.
+struct PairRecord {
+  Vec3 force = Vec3::Zero();  // on the lower-index particle i; the partner gets -force
+  Vec3 point = Vec3::Zero();  // contact point (torque arms are taken from here)
+  double e_normal = 0.0, e_tangential = 0.0, e_sliding = 0.0;  // losses this step [J]
+};
+
+struct WallCandidate {
+  std::int32_t wall = 0;
+  std::int32_t feature = 0;  // cylinder part, or triangle index of a mesh
+};
+
+// Particle-wall candidates, CSR by particle, ordered by (wall, feature) within a particle.
+struct WallContactList {
+  std::vector<std::int32_t> start;         // N + 1
+  std::vector<WallCandidate> candidate;
+  std::vector<ContactHistory> history;
+  std::vector<std::vector<Vec3>> key_at_build;  // [wall][particle]: Wall::gap_key at build
+};
+
+}  // namespace drumroll::dem

@@ -1,0 +1,62 @@
+#pragma once
+// Tangential contact force, paper eq. (2): F_t = min(mu F_n, k_t int v_t dt + C_t v_t).
+// The spring displacement xi is integrated over the life of the contact and kept between steps;
+// each step it is first rotated into the current tangent plane (magnitude preserved, so rotation
+// stores or releases no energy). When the trial force exceeds the Coulomb limit the contact
+// slides: the force is capped at mu F_n and the spring is truncated so that it alone carries the
+// capped force (the dashpot is idle while sliding). While sticking the loss is the dashpot's,
+// C_t |v_t|^2 dt. While sliding it is the work the friction force extracts from the relative
+// motion less the change of the stored spring energy; counting instead the energy truncated
+// from the trial spring would also count the trial increment (k_t |v_t dt|^2 / 2 per step),
+// which the capped force never did work for: a first-order error in the ledger.
+#include <algorithm>
+#include <cmath>
+
+#include "dem/contact_params.hpp"
+#include "dem/math.hpp"
+
+namespace drumroll::dem {
+
+struct TangentialForce {
+  Vec3 force = Vec3::Zero();    // on particle i [N]
+  double dashpot_energy = 0.0;  // [J] over the step
+  double sliding_energy = 0.0;  // [J] over the step
+};
+
+// Rotates a stored spring displacement into the plane normal to n, keeping its length.
+inline void rotate_into_tangent_plane(Vec3& xi, const Vec3& n) {
+  const double before = xi.squaredNorm();
+  if (before == 0.0) return;
+  xi -= xi.dot(n) * n;
+  const double after = xi.squaredNorm();
+  if (after > 0.0) xi *= std::sqrt(before / after);
+}
+
+// vt_half: tangential relative velocity at t(n+1/2), integrated into the spring; vt_end: at
+// t(n+1), for the dashpot (see contact_force.hpp); normal_force: F_n of eq. (1); c_n: C_n.
+inline TangentialForce tangential_force(const ContactLaw& law, Vec3& xi, const Vec3& vt_half,
+                                        const Vec3& vt_end, double normal_force, double c_n,
+                                        double dt) {
+  TangentialForce out;
+  const double stored_before = 0.5 * law.k_t * xi.squaredNorm();
+  xi += vt_half * dt;
+  const double c_t = law.tangential_damping_ratio * c_n;
+  const Vec3 trial = -law.k_t * xi - c_t * vt_end;
+  const double limit = law.friction * std::max(normal_force, 0.0);
+  const double trial2 = trial.squaredNorm();
+  if (trial2 > limit * limit) {
+    out.force = trial * (limit / std::sqrt(trial2));
+    xi = -out.force / law.k_t;
+    out.sliding_energy = -out.force.dot(vt_end) * dt - (0.5 * law.k_t * xi.squaredNorm() - stored_before);
+  } else {
+    out.force = trial;
+    out.dashpot_energy = c_t * vt_end.squaredNorm() * dt;
+  }
+  return out;
+}
+
+inline double tangential_elastic_energy(const ContactLaw& law, const Vec3& xi) {
+  return 0.5 * law.k_t * xi.squaredNorm();
+}
+
+}  // namespace drumroll::dem

@@ -1,0 +1,79 @@
+#include "dem/integrator.hpp"
+
+#include <cmath>
+
+namespace drumroll::dem {
+
+namespace {
+
+// Rotation about body axis k by the angle that axis's angular velocity sweeps in h: the
+// orientation turns by +phi, the body-frame angular momentum by -phi (dL/dt = L x omega).
+void rotate_about_body_axis(Quat& q, Vec3& L, const Vec3& inertia, int k, double h) {
+  const double phi = h * L[k] / inertia[k];
+  const double c = std::cos(phi), s = std::sin(phi);
+  const int a = (k + 1) % 3, b = (k + 2) % 3;
+  const double la = L[a], lb = L[b];
+  L[a] = c * la + s * lb;
+  L[b] = -s * la + c * lb;
+  Vec3 axis = Vec3::Zero();
+  axis[k] = 1.0;
+  q = q * Quat(Eigen::AngleAxisd(phi, axis));
+}
+
+inline bool isotropic(const ParticleProperties& pr, std::size_t i) {
+  return pr.shape[i] == ShapeKind::Sphere;
+}
+
+// Half kick of the angular state: omega (world) via the body-frame angular momentum.
+inline void angular_half_kick(const Quat& q, const Vec3& inertia, const Vec3& torque,
+                              double half_dt, Vec3& omega) {
+  const Vec3 L = inertia.cwiseProduct(q.conjugate() * omega) + half_dt * (q.conjugate() * torque);
+  omega = q * L.cwiseQuotient(inertia);
+}
+
+}  // namespace
+
+void free_rotation(Quat& q, Vec3& L, const Vec3& inertia, double dt) {
+  rotate_about_body_axis(q, L, inertia, 0, 0.5 * dt);
+  rotate_about_body_axis(q, L, inertia, 1, 0.5 * dt);
+  rotate_about_body_axis(q, L, inertia, 2, dt);
+  rotate_about_body_axis(q, L, inertia, 1, 0.5 * dt);
+  rotate_about_body_axis(q, L, inertia, 0, 0.5 * dt);
+  q.normalize();
+}
+
+void kick_drift(Particles& p, double dt) {
+  ParticleState& s = p.state;
+  const ParticleProperties& pr = p.props;
+  const std::size_t n = p.size();
+  const double h = 0.5 * dt;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    s.v[i] += h * pr.inv_mass[i] * s.f[i];
+    s.x[i] += dt * s.v[i];
+    if (isotropic(pr, i)) {
+      s.omega[i] += h * pr.inv_inertia[i].x() * s.torque[i];
+      s.q[i] = rotate_world(s.q[i], s.omega[i], dt);
+    } else {
+      Vec3 L = pr.inertia[i].cwiseProduct(s.q[i].conjugate() * s.omega[i]) +
+               h * (s.q[i].conjugate() * s.torque[i]);
+      free_rotation(s.q[i], L, pr.inertia[i], dt);
+      s.omega[i] = s.q[i] * L.cwiseQuotient(pr.inertia[i]);
+    }
+  }
+}
+
+void kick(Particles& p, double dt) {
+  ParticleState& s = p.state;
+  const ParticleProperties& pr = p.props;
+  const std::size_t n = p.size();
+  const double h = 0.5 * dt;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    s.v[i] += h * pr.inv_mass[i] * s.f[i];
+    if (isotropic(pr, i)) s.omega[i] += h * pr.inv_inertia[i].x() * s.torque[i];
+    else angular_half_kick(s.q[i], pr.inertia[i], s.torque[i], h, s.omega[i]);
+  }
+}
+
+}  // namespace drumroll::dem

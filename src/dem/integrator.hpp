@@ -1,0 +1,30 @@
+#pragma once
+// Velocity Verlet (kick-drift-kick), second order. Forces of step n+1 are evaluated with the
+// half-step velocities v_{n+1/2}, the usual choice for velocity-dependent (dashpot) forces.
+//
+// Rotation: spheres (isotropic inertia) advance omega directly. Grains with a full inertia tensor
+// use the symplectic splitting of Dullweber, Leimkuhler & McLachlan (J. Chem. Phys. 107, 1997):
+// half kick of the body-frame angular momentum, then the free rotation over dt split into exact
+// rotations about the body axes x(dt/2) y(dt/2) z(dt) y(dt/2) x(dt/2), then the second half kick.
+// It conserves angular momentum exactly and energy without drift in torque-free motion.
+#include "dem/particles.hpp"
+
+namespace drumroll::dem {
+
+// v += dt/2 f/m, x += dt v; angular half kick and the free rotation over dt.
+void kick_drift(Particles& p, double dt);
+// v += dt/2 f/m; angular half kick.
+void kick(Particles& p, double dt);
+
+// Angular acceleration of grain i under its current torque, world frame. Used to predict the
+// angular velocity at the end of the step for the dashpots (exact for spheres; for a full
+// inertia tensor it neglects the gyroscopic term, an O(dt) correction to a dt/2 extrapolation).
+inline Vec3 angular_acceleration(const ParticleProperties& pr, const ParticleState& s, std::size_t i) {
+  if (pr.shape[i] == ShapeKind::Sphere) return pr.inv_inertia[i].x() * s.torque[i];
+  return s.q[i] * pr.inv_inertia[i].cwiseProduct(s.q[i].conjugate() * s.torque[i]);
+}
+
+// Exact torque-free rotation of one body over dt, DLM splitting (exposed for tests).
+void free_rotation(Quat& q, Vec3& angular_momentum_body, const Vec3& inertia, double dt);
+
+}  // namespace drumroll::dem

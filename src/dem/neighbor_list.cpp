@@ -1,0 +1,97 @@
+#include "dem/neighbor_list.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+
+namespace drumroll::dem {
+
+void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& bound_radius,
+                         double skin) {
+  const std::int32_t n = static_cast<std::int32_t>(x.size());
+  skin_ = skin;
+  x_at_build_ = x;
+  double rmax = 0;
+  for (double r : bound_radius) rmax = std::max(rmax, r);
+  grid_.build(x, 2.0 * rmax + skin, std::max<std::size_t>(8 * x.size(), 4096));
+  const auto& cstart = grid_.start();
+  const auto& csorted = grid_.sorted();
+  const Eigen::Vector3i dims = grid_.dims();
+  const double h = grid_.cell_size();
+
+  start.assign(n + 1, 0);
+  std::vector<std::vector<std::int32_t>> local;
+  std::vector<std::int32_t> block_begin;
+#pragma omp parallel
+  {
+    const int nt = omp_get_num_threads(), t = omp_get_thread_num();
+#pragma omp single
+    {
+      local.resize(nt);
+      block_begin.resize(nt + 1);
+      for (int k = 0; k <= nt; ++k) block_begin[k] = static_cast<std::int32_t>((std::int64_t(n) * k) / nt);
+    }
+    std::vector<std::int32_t>& out = local[t];
+    out.clear();
+    for (std::int32_t i = block_begin[t]; i < block_begin[t + 1]; ++i) {
+      const Vec3 xi = x[i];
+      const double ri = bound_radius[i];
+      // Cells within reach of i: the pair cutoff is ri + rj + skin <= ri + rmax + skin.
+      const int reach = static_cast<int>(std::ceil((ri + rmax + skin) / h));
+      const Eigen::Vector3i c = grid_.coords_of(xi);
+      const std::size_t first = out.size();
+      for (int cz = std::max(0, c.z() - reach); cz <= std::min(dims.z() - 1, c.z() + reach); ++cz)
+        for (int cy = std::max(0, c.y() - reach); cy <= std::min(dims.y() - 1, c.y() + reach); ++cy)
+          for (int cx = std::max(0, c.x() - reach); cx <= std::min(dims.x() - 1, c.x() + reach); ++cx) {
+            const int cell = grid_.index(cx, cy, cz);
+            for (std::int32_t s = cstart[cell]; s < cstart[cell + 1]; ++s) {
+              const std::int32_t j = csorted[s];
+              if (j <= i) continue;
+              const double cut = ri + bound_radius[j] + skin;
+              if ((x[j] - xi).squaredNorm() < cut * cut) out.push_back(j);
+            }
+          }
+      std::sort(out.begin() + first, out.end());
+      start[i + 1] = static_cast<std::int32_t>(out.size() - first);
+    }
+  }
+  for (std::int32_t i = 0; i < n; ++i) start[i + 1] += start[i];
+  partner.resize(start[n]);
+  const int nt = static_cast<int>(local.size());
+#pragma omp parallel for schedule(static)
+  for (int t = 0; t < nt; ++t)
+    std::copy(local[t].begin(), local[t].end(), partner.begin() + start[block_begin[t]]);
+
+  // Transposed index, filled in entry order so each particle's incoming list is ascending.
+  in_start.assign(n + 1, 0);
+  for (std::int32_t j : partner) ++in_start[j + 1];
+  for (std::int32_t i = 0; i < n; ++i) in_start[i + 1] += in_start[i];
+  in_entry.resize(partner.size());
+  std::vector<std::int32_t> fill(in_start.begin(), in_start.end() - 1);
+  for (std::size_t k = 0; k < partner.size(); ++k) in_entry[fill[partner[k]]++] = static_cast<std::int32_t>(k);
+}
+
+bool NeighborList::stale(const std::vector<Vec3>& x) const {
+  const std::size_t n = x.size();
+  if (n != x_at_build_.size()) return true;
+  if (n < 2) return false;
+  // Centre of the displacements' bounding box: max |d_i - c| is then at most the true radius of
+  // the displacement cloud times sqrt(3), and |d_i - d_j| <= 2 max |d - c| for every pair.
+  Vec3 lo = x[0] - x_at_build_[0], hi = lo;
+  for (std::size_t i = 1; i < n; ++i) {
+    const Vec3 d = x[i] - x_at_build_[i];
+    lo = lo.cwiseMin(d), hi = hi.cwiseMax(d);
+  }
+  const Vec3 c = 0.5 * (lo + hi);
+  double worst = 0;
+  for (std::size_t i = 0; i < n; ++i) worst = std::max(worst, (x[i] - x_at_build_[i] - c).squaredNorm());
+  return 4.0 * worst > skin_ * skin_;
+}
+
+std::int64_t NeighborList::find(std::int32_t i, std::int32_t j) const {
+  const auto b = partner.begin() + start[i], e = partner.begin() + start[i + 1];
+  const auto it = std::lower_bound(b, e, j);
+  return (it != e && *it == j) ? static_cast<std::int64_t>(it - partner.begin()) : -1;
+}
+
+}  // namespace drumroll::dem

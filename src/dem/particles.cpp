@@ -1,0 +1,96 @@
+#include "dem/particles.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "dem/superquadric_geometry.hpp"
+
+namespace drumroll::dem {
+
+namespace {
+template <class T>
+void permute_vector(std::vector<T>& v, const std::vector<std::int32_t>& new_to_old) {
+  std::vector<T> out(v.size());
+  for (std::size_t i = 0; i < new_to_old.size(); ++i) out[i] = v[new_to_old[i]];
+  v.swap(out);
+}
+}  // namespace
+
+void Particles::reserve(std::size_t n) {
+  auto r = [n](auto& v) { v.reserve(n); };
+  r(state.x), r(state.v), r(state.omega), r(state.q), r(state.f), r(state.torque);
+  r(props.mass), r(props.inv_mass), r(props.inertia), r(props.inv_inertia);
+  r(props.bound_radius), r(props.shape), r(props.half_axes), r(props.blockiness), r(props.id);
+  for (auto& d : energy.dissipated) r(d);
+  r(energy.wall_work);
+}
+
+void Particles::push_common(double mass, const Vec3& inertia, double bound_radius,
+                            ShapeKind shape, const Vec3& half_axes, double blockiness,
+                            const Vec3& x, const Vec3& v, const Vec3& omega, const Quat& q) {
+  if (!(mass > 0) || !(inertia.minCoeff() > 0) || !(bound_radius > 0))
+    throw std::invalid_argument("particle mass, inertia and size must be positive");
+  state.x.push_back(x);
+  state.v.push_back(v);
+  state.omega.push_back(omega);
+  state.q.push_back(q.normalized());
+  state.f.push_back(Vec3::Zero());
+  state.torque.push_back(Vec3::Zero());
+  props.mass.push_back(mass);
+  props.inv_mass.push_back(1.0 / mass);
+  props.inertia.push_back(inertia);
+  props.inv_inertia.push_back(inertia.cwiseInverse());
+  props.bound_radius.push_back(bound_radius);
+  props.shape.push_back(shape);
+  props.half_axes.push_back(half_axes);
+  props.blockiness.push_back(blockiness);
+  props.id.push_back(static_cast<std::int64_t>(props.id.size()));
+  for (auto& d : energy.dissipated) d.push_back(0.0);
+  energy.wall_work.push_back(0.0);
+}
+
+void Particles::add_sphere(const SphereSpec& s) {
+  const double r = s.radius;
+  const double m = s.density * 4.0 / 3.0 * kPi * r * r * r;
+  const double i = 0.4 * m * r * r;
+  push_common(m, Vec3::Constant(i), r, ShapeKind::Sphere, Vec3::Constant(r), 2.0, s.position,
+              s.velocity, s.angular_velocity, s.orientation);
+}
+
+void Particles::add_superquadric(const SuperquadricSpec& s) {
+  const SuperquadricMass m = superquadric_mass(s.half_axes, s.blockiness, s.density);
+  push_common(m.mass, m.inertia, superquadric_bound_radius(s.half_axes, s.blockiness),
+              ShapeKind::Superquadric, s.half_axes, s.blockiness, s.position, s.velocity,
+              s.angular_velocity, s.orientation);
+}
+
+void Particles::permute(const std::vector<std::int32_t>& p) {
+  permute_vector(state.x, p), permute_vector(state.v, p), permute_vector(state.omega, p);
+  permute_vector(state.q, p), permute_vector(state.f, p), permute_vector(state.torque, p);
+  permute_vector(props.mass, p), permute_vector(props.inv_mass, p);
+  permute_vector(props.inertia, p), permute_vector(props.inv_inertia, p);
+  permute_vector(props.bound_radius, p), permute_vector(props.shape, p);
+  permute_vector(props.half_axes, p), permute_vector(props.blockiness, p);
+  permute_vector(props.id, p);
+  for (auto& d : energy.dissipated) permute_vector(d, p);
+  permute_vector(energy.wall_work, p);
+}
+
+bool Particles::all_spheres() const {
+  return std::all_of(props.shape.begin(), props.shape.end(),
+                     [](ShapeKind k) { return k == ShapeKind::Sphere; });
+}
+
+double Particles::max_bound_radius() const {
+  double r = 0;
+  for (double b : props.bound_radius) r = std::max(r, b);
+  return r;
+}
+
+double Particles::min_mass() const {
+  double m = 0;
+  for (double x : props.mass) m = (m == 0) ? x : std::min(m, x);
+  return m;
+}
+
+}  // namespace drumroll::dem

@@ -1,0 +1,227 @@
+// Particle-wall contacts: candidate lists (rebuilt with the neighbour list) and the per-particle
+// force pass, fused with the gather of the particle-particle records so each particle is
+// visited once per step. Wall loads are summed per fixed chunk of particles, then over chunks in
+// order, so they too are independent of the thread count.
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "dem/contact_force.hpp"
+#include "dem/integrator.hpp"
+#include "dem/mesh_contacts.hpp"
+#include "dem/sphere_geometry.hpp"
+#include "dem/world.hpp"
+
+namespace drumroll::dem {
+
+namespace {
+constexpr std::size_t kChunk = 512;
+
+// Features of wall w that a grain of bounding radius r at x may touch within `cutoff` of its
+// surface.
+void wall_candidates(const Wall& w, const Vec3& x, double r, double cutoff,
+                     std::vector<std::int32_t>& tri_scratch, std::vector<WallCandidate>& out,
+                     std::int32_t wall_index) {
+  const double reach = r + cutoff;
+  const Vec3 l = w.to_local(x);
+  switch (w.kind) {
+    case WallKind::Plane:
+      if (l.dot(w.plane.normal) < reach) out.push_back({wall_index, 0});
+      break;
+    case WallKind::Cylinder: {
+      const double rho = std::hypot(l.x(), l.y());
+      const double hl = 0.5 * w.cylinder.length;
+      if (std::abs(l.z()) <= hl + reach && rho + reach > w.cylinder.radius)
+        out.push_back({wall_index, kCylinderSide});
+      if (w.cylinder.capped && rho <= w.cylinder.radius + reach) {
+        if (l.z() - reach < -hl) out.push_back({wall_index, kCylinderCapLow});
+        if (l.z() + reach > hl) out.push_back({wall_index, kCylinderCapHigh});
+      }
+      break;
+    }
+    case WallKind::Mesh: {
+      w.mesh->query(l, reach, tri_scratch);
+      for (std::int32_t t : tri_scratch) {
+        const ClosestPoint cp = closest_point_on_triangle(l, w.mesh->vertex(t, 0), w.mesh->vertex(t, 1),
+                                                          w.mesh->vertex(t, 2));
+        if ((cp.point - l).squaredNorm() < reach * reach) out.push_back({wall_index, t});
+      }
+      break;
+    }
+  }
+}
+}  // namespace
+
+void World::build_wall_candidates(const std::vector<std::int32_t>& old_of_new) {
+  const std::size_t n = particles_.size();
+  const auto& x = particles_.state.x;
+  const auto& r = particles_.props.bound_radius;
+  const WallContactList old = std::move(wall_list_);
+  wall_list_ = WallContactList{};
+  wall_list_.start.assign(n + 1, 0);
+  wall_list_.key_at_build.assign(walls_.size(), std::vector<Vec3>(n));
+
+  std::vector<std::vector<WallCandidate>> local;
+  std::vector<std::size_t> block;
+#pragma omp parallel
+  {
+    const int nt = omp_get_num_threads(), t = omp_get_thread_num();
+#pragma omp single
+    {
+      local.resize(nt);
+      block.resize(nt + 1);
+      for (int k = 0; k <= nt; ++k) block[k] = n * k / nt;
+    }
+    std::vector<std::int32_t> tris;
+    for (std::size_t i = block[t]; i < block[t + 1]; ++i) {
+      const std::size_t first = local[t].size();
+      for (std::size_t w = 0; w < walls_.size(); ++w) {
+        wall_list_.key_at_build[w][i] = walls_[w].gap_key(x[i]);
+        wall_candidates(walls_[w], x[i], r[i], settings_.skin, tris, local[t], static_cast<std::int32_t>(w));
+      }
+      wall_list_.start[i + 1] = static_cast<std::int32_t>(local[t].size() - first);
+    }
+  }
+  for (std::size_t i = 0; i < n; ++i) wall_list_.start[i + 1] += wall_list_.start[i];
+  wall_list_.candidate.resize(wall_list_.start[n]);
+  for (std::size_t t = 0; t < local.size(); ++t)
+    std::copy(local[t].begin(), local[t].end(), wall_list_.candidate.begin() + wall_list_.start[block[t]]);
+  wall_list_.history.assign(wall_list_.candidate.size(), ContactHistory{});
+
+  if (old.history.empty()) return;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::int32_t o = old_of_new[i];
+    for (std::int32_t k = wall_list_.start[i]; k < wall_list_.start[i + 1]; ++k) {
+      const WallCandidate& c = wall_list_.candidate[k];
+      for (std::int32_t ko = old.start[o]; ko < old.start[o + 1]; ++ko)
+        if (old.candidate[ko].wall == c.wall && old.candidate[ko].feature == c.feature) {
+          wall_list_.history[k] = old.history[ko];
+          break;
+        }
+    }
+  }
+}
+
+void World::wall_contacts_of(std::size_t i, double dt_history, Vec3& f, Vec3& torque,
+                             std::vector<Vec3>& wall_force, std::vector<Vec3>& wall_torque) {
+  const ParticleState& s = particles_.state;
+  const ParticleProperties& pr = particles_.props;
+  auto& diss = particles_.energy.dissipated;
+  const Vec3 x = s.x[i];
+  const double r = pr.bound_radius[i];
+  const double m = pr.mass[i];
+  const std::int32_t end = wall_list_.start[i + 1];
+
+  const double half = 0.5 * dt_history;  // s.f[i] still holds the force of t(n) here
+  const Vec3 v_end = s.v[i] + half * pr.inv_mass[i] * s.f[i];
+  const Vec3 w_end = s.omega[i] + half * angular_acceleration(pr, s, i);
+  auto apply = [&](const Wall& w, std::size_t widx, const ContactGeometry& g, ContactHistory& h) {
+    const Vec3 arm = g.point - x;
+    const Vec3 vwall = w.velocity_at(g.point);
+    const Vec3 vrel_half = s.v[i] + s.omega[i].cross(arm) - vwall;
+    const Vec3 vrel_end = v_end + w_end.cross(arm) - vwall;
+    const ContactResult c = contact_force(pw_law_, g, vrel_half, vrel_end, m, dt_history, h.xi);
+    h.overlap = g.overlap;
+    f += c.force;
+    torque += arm.cross(c.force);
+    wall_force[widx] -= c.force;
+    wall_torque[widx] -= (g.point - w.torque_reference).cross(c.force);
+    diss[kNormalDashpotPW][i] += c.e_normal;
+    diss[kTangentialDashpotPW][i] += c.e_tangential;
+    diss[kSlidingPW][i] += c.e_sliding;
+    particles_.energy.wall_work[i] += c.force.dot(vwall) * dt_history;
+  };
+  auto release = [&](ContactHistory& h) {
+    diss[kSlidingPW][i] += tangential_elastic_energy(pw_law_, h.xi);
+    h = ContactHistory{};
+  };
+
+  for (std::int32_t k = wall_list_.start[i]; k < end;) {
+    const std::int32_t widx = wall_list_.candidate[k].wall;
+    const Wall& w = walls_[widx];
+    if (w.kind == WallKind::Mesh) {
+      std::int32_t k_end = k;
+      while (k_end < end && wall_list_.candidate[k_end].wall == widx) ++k_end;
+      mesh_contacts_of_sphere(w, x, r, &wall_list_.candidate[k], &wall_list_.history[k], k_end - k,
+                              [&](const ContactGeometry& g, ContactHistory& h) { apply(w, widx, g, h); },
+                              release);
+      k = k_end;
+      continue;
+    }
+    ContactHistory& h = wall_list_.history[k];
+    ContactGeometry g;
+    bool touching = false;
+    if (w.kind == WallKind::Plane) {
+      touching = sphere_plane(x, r, w.pose.origin, w.direction_to_world(w.plane.normal), g);
+    } else {
+      const Vec3 axis = w.direction_to_world(Vec3::UnitZ());
+      const double hl = 0.5 * w.cylinder.length;
+      const int feature = wall_list_.candidate[k].feature;
+      touching = (feature == kCylinderSide)
+                     ? sphere_cylinder_side(x, r, w.pose.origin, axis, w.cylinder.radius, hl, g)
+                     : sphere_cylinder_cap(x, r, w.pose.origin, axis, w.cylinder.radius, hl,
+                                           feature == kCylinderCapLow ? -1 : 1, g);
+    }
+    if (touching) apply(w, widx, g, h);
+    else if (h.overlap > 0 || h.xi.squaredNorm() > 0) release(h);
+    ++k;
+  }
+}
+
+void World::gather_forces_and_wall_contacts(double dt_history) {
+  ParticleState& s = particles_.state;
+  const ParticleProperties& pr = particles_.props;
+  auto& diss = particles_.energy.dissipated;
+  const std::size_t n = particles_.size();
+  const std::size_t nw = walls_.size();
+  const std::size_t chunks = (n + kChunk - 1) / kChunk;
+  std::vector<Vec3> chunk_force(chunks * nw, Vec3::Zero()), chunk_torque(chunks * nw, Vec3::Zero());
+  const Vec3 gravity = settings_.gravity;
+
+#pragma omp parallel
+  {
+    std::vector<Vec3> wf(nw), wt(nw);
+#pragma omp for schedule(static)
+    for (std::size_t c = 0; c < chunks; ++c) {
+      std::fill(wf.begin(), wf.end(), Vec3::Zero());
+      std::fill(wt.begin(), wt.end(), Vec3::Zero());
+      const std::size_t end = std::min(n, (c + 1) * kChunk);
+      for (std::size_t i = c * kChunk; i < end; ++i) {
+        Vec3 f = pr.mass[i] * gravity, torque = Vec3::Zero();
+        double en = 0, et = 0, es = 0;
+        const Vec3 xi = s.x[i];
+        for (std::int32_t k = nlist_.start[i]; k < nlist_.start[i + 1]; ++k) {
+          const PairRecord& rec = pair_record_[k];
+          f += rec.force;
+          torque += (rec.point - xi).cross(rec.force);
+          en += rec.e_normal, et += rec.e_tangential, es += rec.e_sliding;
+        }
+        for (std::int32_t q = nlist_.in_start[i]; q < nlist_.in_start[i + 1]; ++q) {
+          const PairRecord& rec = pair_record_[nlist_.in_entry[q]];
+          f -= rec.force;
+          torque -= (rec.point - xi).cross(rec.force);
+          en += rec.e_normal, et += rec.e_tangential, es += rec.e_sliding;
+        }
+        // Each pair's loss is shared equally by its two grains.
+        diss[kNormalDashpotPP][i] += 0.5 * en;
+        diss[kTangentialDashpotPP][i] += 0.5 * et;
+        diss[kSlidingPP][i] += 0.5 * es;
+        if (wall_list_.start[i] != wall_list_.start[i + 1])
+          wall_contacts_of(i, dt_history, f, torque, wf, wt);
+        s.f[i] = f;
+        s.torque[i] = torque;
+      }
+      for (std::size_t w = 0; w < nw; ++w) chunk_force[c * nw + w] = wf[w], chunk_torque[c * nw + w] = wt[w];
+    }
+  }
+  for (std::size_t w = 0; w < nw; ++w) {
+    Vec3 F = Vec3::Zero(), T = Vec3::Zero();
+    for (std::size_t c = 0; c < chunks; ++c) F += chunk_force[c * nw + w], T += chunk_torque[c * nw + w];
+    walls_[w].force = F;
+    walls_[w].torque = T;
+  }
+}
+
+}  // namespace drumroll::dem

@@ -1,0 +1,221 @@
+#include "dem/world.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+#include "dem/contact_force.hpp"
+#include "dem/integrator.hpp"
+
+namespace drumroll::dem {
+
+World::World(Particles particles, std::vector<Wall> walls, const ContactLaw& particle_law,
+             const ContactLaw& wall_law, const WorldSettings& settings)
+    : particles_(std::move(particles)), walls_(std::move(walls)), pp_law_(particle_law),
+      pw_law_(wall_law), settings_(settings) {
+  if (!(settings_.dt > 0)) throw std::invalid_argument("time step must be positive");
+  finalize(pp_law_);
+  finalize(pw_law_);
+  if (settings_.skin <= 0) {
+    // Default skin: a fifth of the largest grain's bounding diameter.
+    settings_.skin = 0.4 * std::max(particles_.max_bound_radius(), 1e-6);
+  }
+  for (Wall& w : walls_)
+    if (w.kind == WallKind::Mesh && w.mesh)
+      std::const_pointer_cast<TriangleMesh>(w.mesh)->build_grid(particles_.max_bound_radius() + settings_.skin);
+}
+
+double World::height_of(const Vec3& x) const {
+  const double g = settings_.gravity.norm();
+  return g > 0 ? -settings_.gravity.dot(x) / g : 0.0;
+}
+
+void World::choose_reference_height() {
+  if (reference_set_) return;
+  double lowest = 0;
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    const double h = height_of(particles_.state.x[i]) - particles_.props.bound_radius[i];
+    lowest = (i == 0) ? h : std::min(lowest, h);
+  }
+  reference_height_ = lowest;
+}
+
+void World::initialize() {
+  choose_reference_height();
+  rebuild_contacts();
+  compute_forces(0.0);
+  initial_energy_ = energy().mechanical();
+  initialized_ = true;
+}
+
+void World::restart_clock_and_ledger() {
+  time_ = 0.0;
+  steps_ = 0;
+  for (auto& d : particles_.energy.dissipated) std::fill(d.begin(), d.end(), 0.0);
+  std::fill(particles_.energy.wall_work.begin(), particles_.energy.wall_work.end(), 0.0);
+  choose_reference_height();
+  initial_energy_ = energy().mechanical();
+}
+
+// One velocity-Verlet step. The phases, in order:
+void World::step() {
+  if (!initialized_) initialize();
+  const double dt = settings_.dt;
+  {
+    ScopedTimer t(profile_.integrate);
+    kick_drift(particles_, dt);  // v(n+1/2), x(n+1), q(n+1)
+  }
+  {
+    ScopedTimer t(profile_.walls_move);
+    advance_walls();  // walls with a constant twist move to t(n+1)
+  }
+  {
+    ScopedTimer t(profile_.neighbors);
+    if (contacts_stale()) rebuild_contacts();
+  }
+  compute_forces(dt);  // contacts at x(n+1) with v(n+1/2); losses of the step into the ledger
+  {
+    ScopedTimer t(profile_.integrate);
+    kick(particles_, dt);  // v(n+1)
+  }
+  time_ += dt;
+  ++steps_;
+}
+
+void World::compute_forces(double dt_history) {
+  {
+    ScopedTimer t(profile_.pair_contacts);
+    compute_pair_contacts(dt_history);
+  }
+  ScopedTimer t(profile_.gather_and_walls);
+  gather_forces_and_wall_contacts(dt_history);
+}
+
+void World::advance_walls() {
+  for (Wall& w : walls_)
+    if (!w.externally_driven) w.advance(settings_.dt);
+}
+
+bool World::contacts_stale() const {
+  if (nlist_.stale(particles_.state.x)) return true;
+  const auto& x = particles_.state.x;
+  const double skin2 = settings_.skin * settings_.skin;
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    const auto& keys = wall_list_.key_at_build[w];
+    bool stale = false;
+#pragma omp parallel for schedule(static) reduction(|| : stale)
+    for (std::size_t i = 0; i < x.size(); ++i)
+      stale = stale || (walls_[w].gap_key(x[i]) - keys[i]).squaredNorm() > skin2;
+    if (stale) return true;
+  }
+  return false;
+}
+
+void World::sort_particles_spatially(std::vector<std::int32_t>& old_of_new) {
+  CellGrid grid;
+  grid.build(particles_.state.x, 2.0 * particles_.max_bound_radius() + settings_.skin,
+             std::max<std::size_t>(8 * particles_.size(), 4096));
+  old_of_new = grid.sorted();  // particles in cell order
+  particles_.permute(old_of_new);
+  ++profile_.sorts;
+}
+
+void World::rebuild_contacts() {
+  ++profile_.rebuilds;
+  const std::size_t n = particles_.size();
+  for (std::size_t i = 0; i < n; ++i)
+    if (!particles_.state.x[i].allFinite()) {
+      throw InstabilityError("grain " + std::to_string(particles_.props.id[i]) + " has a non-finite position at t = " +
+                             std::to_string(time_) + " s (step " + std::to_string(steps_) + ")");
+    }
+  std::vector<std::int32_t> old_of_new(n);
+  std::iota(old_of_new.begin(), old_of_new.end(), 0);
+  if (settings_.sort_every > 0 && (profile_.rebuilds - 1) % settings_.sort_every == 0 && n > 1)
+    sort_particles_spatially(old_of_new);
+
+  // Pair list, carrying each live contact's history over to its new entry.
+  const NeighborList old = nlist_;
+  const std::vector<ContactHistory> old_history = std::move(pair_history_);
+  nlist_.build(particles_.state.x, particles_.props.bound_radius, settings_.skin);
+  pair_history_.assign(nlist_.entries(), ContactHistory{});
+  pair_record_.assign(nlist_.entries(), PairRecord{});
+  if (!old_history.empty()) {
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::int32_t k = nlist_.start[i]; k < nlist_.start[i + 1]; ++k) {
+        const std::int32_t a = old_of_new[i], b = old_of_new[nlist_.partner[k]];
+        const std::int64_t ko = (a < b) ? old.find(a, b) : old.find(b, a);
+        if (ko < 0) continue;
+        pair_history_[k] = old_history[ko];
+        if (a > b) pair_history_[k].xi = -pair_history_[k].xi;  // seen from the other grain
+      }
+    }
+  }
+  build_wall_candidates(old_of_new);
+}
+
+EnergyTotals World::energy() const {
+  EnergyTotals e;
+  const ParticleState& s = particles_.state;
+  const ParticleProperties& pr = particles_.props;
+  const std::size_t n = particles_.size();
+  e.kinetic_translational = deterministic_sum(n, [&](std::size_t i) {
+    return 0.5 * pr.mass[i] * s.v[i].squaredNorm();
+  });
+  e.kinetic_rotational = deterministic_sum(n, [&](std::size_t i) {
+    const Vec3 wb = s.q[i].conjugate() * s.omega[i];
+    return 0.5 * wb.dot(pr.inertia[i].cwiseProduct(wb));
+  });
+  const double g = settings_.gravity.norm();
+  e.potential = deterministic_sum(n, [&](std::size_t i) {
+    return pr.mass[i] * g * (height_of(s.x[i]) - reference_height_);
+  });
+  e.elastic_normal = deterministic_sum(pair_history_.size(), [&](std::size_t k) {
+    return normal_elastic_energy(pp_law_, pair_history_[k].overlap);
+  }) + deterministic_sum(wall_list_.history.size(), [&](std::size_t k) {
+    return normal_elastic_energy(pw_law_, wall_list_.history[k].overlap);
+  });
+  e.elastic_tangential = deterministic_sum(pair_history_.size(), [&](std::size_t k) {
+    return tangential_elastic_energy(pp_law_, pair_history_[k].xi);
+  }) + deterministic_sum(wall_list_.history.size(), [&](std::size_t k) {
+    return tangential_elastic_energy(pw_law_, wall_list_.history[k].xi);
+  });
+  for (int c = 0; c < kDissipationChannels; ++c) {
+    const auto& d = particles_.energy.dissipated[c];
+    e.dissipated[c] = deterministic_sum(n, [&](std::size_t i) { return d[i]; });
+  }
+  const auto& w = particles_.energy.wall_work;
+  e.wall_work = deterministic_sum(n, [&](std::size_t i) { return w[i]; });
+  return e;
+}
+
+double World::balance_error() const {
+  const EnergyTotals e = energy();
+  const double scale = std::max({std::abs(initial_energy_), e.dissipated_total(), std::abs(e.wall_work), 1e-300});
+  return e.residual(initial_energy_) / scale;
+}
+
+std::size_t World::pair_contacts() const {
+  return static_cast<std::size_t>(std::count_if(pair_history_.begin(), pair_history_.end(),
+                                                [](const ContactHistory& h) { return h.overlap > 0; }));
+}
+
+std::size_t World::wall_contacts() const {
+  return static_cast<std::size_t>(std::count_if(wall_list_.history.begin(), wall_list_.history.end(),
+                                                [](const ContactHistory& h) { return h.overlap > 0; }));
+}
+
+double World::max_overlap_ratio() const {
+  double worst = 0;
+  const auto& r = particles_.props.bound_radius;
+  for (std::size_t i = 0; i < particles_.size(); ++i) {
+    for (std::int32_t k = nlist_.start[i]; k < nlist_.start[i + 1]; ++k)
+      worst = std::max(worst, pair_history_[k].overlap / std::min(r[i], r[nlist_.partner[k]]));
+    for (std::int32_t k = wall_list_.start[i]; k < wall_list_.start[i + 1]; ++k)
+      worst = std::max(worst, wall_list_.history[k].overlap / r[i]);
+  }
+  return worst;
+}
+
+}  // namespace drumroll::dem

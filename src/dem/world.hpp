@@ -1,0 +1,112 @@
+#pragma once
+// The DEM world: grains, walls, contact laws and the per-contact state, advanced by a
+// velocity-Verlet step (step() below lists the phases in order).
+#include <cstdint>
+#include <functional>
+#include <stdexcept>
+#include <vector>
+
+#include "dem/contact_lists.hpp"
+#include "dem/contact_params.hpp"
+#include "dem/energy_ledger.hpp"
+#include "dem/neighbor_list.hpp"
+#include "dem/particles.hpp"
+#include "dem/profile.hpp"
+#include "dem/wall.hpp"
+
+namespace drumroll::dem {
+
+// Thrown when the state stops being finite; the run driver reports it and stops cleanly.
+class InstabilityError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct WorldSettings {
+  double dt = 1e-6;                   // time step [s]
+  Vec3 gravity = Vec3(0, -9.81, 0);   // [m/s^2]
+  double skin = 0.0;                  // neighbour-list skin [m]
+  int sort_every = 20;                // neighbour rebuilds between spatial sorts; 0 = never
+};
+
+class World {
+ public:
+  World(Particles particles, std::vector<Wall> walls, const ContactLaw& particle_law,
+        const ContactLaw& wall_law, const WorldSettings& settings);
+
+  // Computes the forces of the initial state and records E_0. Call once before step().
+  void initialize();
+  void step();
+
+  // Starts the clock and the ledger again from the current state (after settling); the potential
+  // reference is chosen again unless it was set explicitly.
+  void restart_clock_and_ledger();
+
+  double time() const { return time_; }
+  std::int64_t steps() const { return steps_; }
+  double dt() const { return settings_.dt; }
+  const WorldSettings& settings() const { return settings_; }
+  Particles& particles() { return particles_; }
+  const Particles& particles() const { return particles_; }
+  std::vector<Wall>& walls() { return walls_; }
+  const std::vector<Wall>& walls() const { return walls_; }
+  const ContactLaw& particle_law() const { return pp_law_; }
+  const ContactLaw& wall_law() const { return pw_law_; }
+
+  // Potential energy is m g (h - h_ref), h the height against gravity. Defaults to the lowest
+  // grain bottom at initialize(); set it before initialize() to share a reference (the floor).
+  void set_reference_height(double h) { reference_height_ = h, reference_set_ = true; }
+  double reference_height() const { return reference_height_; }
+  double height_of(const Vec3& x) const;
+
+  EnergyTotals energy() const;
+  double initial_energy() const { return initial_energy_; }
+  // Energy balance residual relative to max(E_0, dissipated, |W|): the closure measure.
+  double balance_error() const;
+
+  std::size_t pair_contacts() const;
+  std::size_t wall_contacts() const;
+  // Largest overlap over all contacts divided by the smaller grain's bounding radius.
+  double max_overlap_ratio() const;
+  std::int64_t contact_failures() const { return sq_failures_; }
+
+  const Profile& profile() const { return profile_; }
+  Profile& profile() { return profile_; }  // drivers time their own phases into it
+  const NeighborList& neighbors() const { return nlist_; }
+  const std::vector<ContactHistory>& pair_history() const { return pair_history_; }
+  const WallContactList& wall_list() const { return wall_list_; }
+
+ private:
+  void choose_reference_height();
+  void advance_walls();
+  bool contacts_stale() const;
+  void rebuild_contacts();
+  void sort_particles_spatially(std::vector<std::int32_t>& old_of_new);
+  void build_wall_candidates(const std::vector<std::int32_t>& old_of_new);
+  void compute_pair_contacts(double dt_history);
+  void gather_forces_and_wall_contacts(double dt_history);
+  void wall_contacts_of(std::size_t i, double dt_history, Vec3& f, Vec3& torque,
+                        std::vector<Vec3>& wall_force, std::vector<Vec3>& wall_torque);
+  void compute_forces(double dt_history);
+
+  Particles particles_;
+  std::vector<Wall> walls_;
+  ContactLaw pp_law_, pw_law_;
+  WorldSettings settings_;
+
+  NeighborList nlist_;
+  std::vector<ContactHistory> pair_history_;
+  std::vector<PairRecord> pair_record_;
+  WallContactList wall_list_;
+  std::int64_t sq_failures_ = 0;
+
+  double time_ = 0.0;
+  std::int64_t steps_ = 0;
+  double reference_height_ = 0.0;
+  bool reference_set_ = false;
+  double initial_energy_ = 0.0;
+  bool initialized_ = false;
+  Profile profile_;
+};
+
+}  // namespace drumroll::dem

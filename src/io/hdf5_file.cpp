@@ -1,0 +1,149 @@
+#include "io/hdf5_file.hpp"
+
+#include <stdexcept>
+
+namespace drumroll::io {
+
+namespace {
+void check(herr_t status, const std::string& what) {
+  if (status < 0) throw std::runtime_error("HDF5: " + what + " failed");
+}
+hid_t checked(hid_t id, const std::string& what) {
+  if (id < 0) throw std::runtime_error("HDF5: " + what + " failed");
+  return id;
+}
+}  // namespace
+
+H5Handle& H5Handle::operator=(H5Handle&& o) noexcept {
+  if (this != &o) {
+    reset();
+    id_ = o.id_, closer_ = o.closer_;
+    o.id_ = -1;
+  }
+  return *this;
+}
+
+void H5Handle::reset() {
+  if (id_ >= 0 && closer_) closer_(id_);
+  id_ = -1;
+}
+
+H5Handle create_file(const std::string& path) {
+  return {checked(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), "create " + path), H5Fclose};
+}
+
+H5Handle open_file(const std::string& path, bool writable) {
+  H5Handle h;
+  H5E_BEGIN_TRY { h = H5Handle(H5Fopen(path.c_str(), writable ? H5F_ACC_RDWR : H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose); }
+  H5E_END_TRY;
+  if (!h.valid()) throw std::runtime_error(path + ": not a readable HDF5 file");
+  return h;
+}
+
+H5Handle create_group(hid_t loc, const std::string& name) {
+  return {checked(H5Gcreate2(loc, name.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), "create group " + name), H5Gclose};
+}
+
+H5Handle open_group(hid_t loc, const std::string& name) {
+  return {checked(H5Gopen2(loc, name.c_str(), H5P_DEFAULT), "open group " + name), H5Gclose};
+}
+
+bool exists(hid_t loc, const std::string& path) {
+  // Checks each level, as H5Lexists requires.
+  std::size_t pos = 0;
+  while (true) {
+    pos = path.find('/', pos + 1);
+    const std::string part = path.substr(0, pos);
+    if (!part.empty() && part != "/" && H5Lexists(loc, part.c_str(), H5P_DEFAULT) <= 0) return false;
+    if (pos == std::string::npos) return true;
+  }
+}
+
+void write_matrix(hid_t loc, const std::string& name, const double* data, std::size_t rows,
+                  std::size_t cols) {
+  const hsize_t dims[2] = {rows, cols};
+  H5Handle space(checked(H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr), "dataspace"), H5Sclose);
+  H5Handle ds(checked(H5Dcreate2(loc, name.c_str(), H5T_NATIVE_DOUBLE, space.get(), H5P_DEFAULT,
+                                 H5P_DEFAULT, H5P_DEFAULT), "create dataset " + name), H5Dclose);
+  if (rows * cols > 0) check(H5Dwrite(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), "write " + name);
+}
+
+void write_ints(hid_t loc, const std::string& name, const std::vector<long long>& data) {
+  const hsize_t dims[1] = {data.size()};
+  H5Handle space(checked(H5Screate_simple(1, dims, nullptr), "dataspace"), H5Sclose);
+  H5Handle ds(checked(H5Dcreate2(loc, name.c_str(), H5T_NATIVE_LLONG, space.get(), H5P_DEFAULT,
+                                 H5P_DEFAULT, H5P_DEFAULT), "create dataset " + name), H5Dclose);
+  if (!data.empty()) check(H5Dwrite(ds.get(), H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()), "write " + name);
+}
+
+std::vector<double> read_doubles(hid_t loc, const std::string& name, std::size_t& rows, std::size_t& cols) {
+  H5Handle ds(checked(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), "open dataset " + name), H5Dclose);
+  H5Handle space(H5Dget_space(ds.get()), H5Sclose);
+  hsize_t dims[2] = {0, 1};
+  const int rank = H5Sget_simple_extent_ndims(space.get());
+  if (rank < 1 || rank > 2) throw std::runtime_error("HDF5: dataset " + name + " is not 1-D or 2-D");
+  H5Sget_simple_extent_dims(space.get(), dims, nullptr);
+  rows = dims[0];
+  cols = rank == 2 ? dims[1] : 1;
+  std::vector<double> out(rows * cols);
+  if (!out.empty()) check(H5Dread(ds.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), "read " + name);
+  return out;
+}
+
+void write_attribute(hid_t loc, const std::string& name, double value) {
+  H5Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+  H5Handle a(checked(H5Acreate2(loc, name.c_str(), H5T_NATIVE_DOUBLE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+                     "attribute " + name), H5Aclose);
+  check(H5Awrite(a.get(), H5T_NATIVE_DOUBLE, &value), "write attribute " + name);
+}
+
+void write_attribute(hid_t loc, const std::string& name, const std::string& value) {
+  H5Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(type.get(), value.empty() ? 1 : value.size());
+  H5Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+  H5Handle a(checked(H5Acreate2(loc, name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT),
+                     "attribute " + name), H5Aclose);
+  const std::string v = value.empty() ? std::string(1, '\0') : value;
+  check(H5Awrite(a.get(), type.get(), v.data()), "write attribute " + name);
+}
+
+double read_attribute_double(hid_t loc, const std::string& name) {
+  H5Handle a(checked(H5Aopen(loc, name.c_str(), H5P_DEFAULT), "open attribute " + name), H5Aclose);
+  double v = 0;
+  check(H5Aread(a.get(), H5T_NATIVE_DOUBLE, &v), "read attribute " + name);
+  return v;
+}
+
+std::string read_attribute_string(hid_t loc, const std::string& name) {
+  H5Handle a(checked(H5Aopen(loc, name.c_str(), H5P_DEFAULT), "open attribute " + name), H5Aclose);
+  H5Handle type(H5Aget_type(a.get()), H5Tclose);
+  const std::size_t n = H5Tget_size(type.get());
+  std::string v(n, '\0');
+  check(H5Aread(a.get(), type.get(), v.data()), "read attribute " + name);
+  while (!v.empty() && v.back() == '\0') v.pop_back();
+  return v;
+}
+
+AppendableSeries::AppendableSeries(hid_t loc, const std::string& name) {
+  const hsize_t dims[1] = {0}, maxdims[1] = {H5S_UNLIMITED}, chunk[1] = {1024};
+  H5Handle space(checked(H5Screate_simple(1, dims, maxdims), "dataspace"), H5Sclose);
+  H5Handle plist(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  H5Pset_chunk(plist.get(), 1, chunk);
+  dataset_ = H5Handle(checked(H5Dcreate2(loc, name.c_str(), H5T_NATIVE_DOUBLE, space.get(), H5P_DEFAULT,
+                                         plist.get(), H5P_DEFAULT), "create series " + name), H5Dclose);
+}
+
+void AppendableSeries::append(const std::vector<double>& values) {
+  if (values.empty()) return;
+  const hsize_t newsize[1] = {size_ + values.size()};
+  check(H5Dset_extent(dataset_.get(), newsize), "extend series");
+  H5Handle fspace(H5Dget_space(dataset_.get()), H5Sclose);
+  const hsize_t start[1] = {size_}, count[1] = {values.size()};
+  H5Sselect_hyperslab(fspace.get(), H5S_SELECT_SET, start, nullptr, count, nullptr);
+  H5Handle mspace(H5Screate_simple(1, count, nullptr), H5Sclose);
+  check(H5Dwrite(dataset_.get(), H5T_NATIVE_DOUBLE, mspace.get(), fspace.get(), H5P_DEFAULT, values.data()),
+        "append series");
+  size_ += values.size();
+}
+
+}  // namespace drumroll::io

@@ -1,0 +1,58 @@
+#pragma once
+// Thin RAII layer over the HDF5 C API: files, groups, fixed and appendable datasets.
+#include <hdf5.h>
+
+#include <string>
+#include <vector>
+
+namespace drumroll::io {
+
+class H5Handle {
+ public:
+  using Closer = herr_t (*)(hid_t);
+  H5Handle() = default;
+  H5Handle(hid_t id, Closer closer) : id_(id), closer_(closer) {}
+  H5Handle(H5Handle&& o) noexcept : id_(o.id_), closer_(o.closer_) { o.id_ = -1; }
+  H5Handle& operator=(H5Handle&& o) noexcept;
+  H5Handle(const H5Handle&) = delete;
+  H5Handle& operator=(const H5Handle&) = delete;
+  ~H5Handle() { reset(); }
+  void reset();
+  hid_t get() const { return id_; }
+  bool valid() const { return id_ >= 0; }
+
+ private:
+  hid_t id_ = -1;
+  Closer closer_ = nullptr;
+};
+
+H5Handle create_file(const std::string& path);   // truncates
+H5Handle open_file(const std::string& path, bool writable);
+H5Handle create_group(hid_t loc, const std::string& name);
+H5Handle open_group(hid_t loc, const std::string& name);
+bool exists(hid_t loc, const std::string& path);
+
+// Row-major rows x cols dataset of doubles (cols = 1 writes a 1-D dataset).
+void write_matrix(hid_t loc, const std::string& name, const double* data, std::size_t rows,
+                  std::size_t cols);
+void write_ints(hid_t loc, const std::string& name, const std::vector<long long>& data);
+std::vector<double> read_doubles(hid_t loc, const std::string& name, std::size_t& rows,
+                                 std::size_t& cols);
+void write_attribute(hid_t loc, const std::string& name, double value);
+void write_attribute(hid_t loc, const std::string& name, const std::string& value);
+double read_attribute_double(hid_t loc, const std::string& name);
+std::string read_attribute_string(hid_t loc, const std::string& name);
+
+// A 1-D dataset of doubles that grows by appending (chunked, unlimited).
+class AppendableSeries {
+ public:
+  AppendableSeries(hid_t loc, const std::string& name);
+  void append(const std::vector<double>& values);
+  std::size_t size() const { return size_; }
+
+ private:
+  H5Handle dataset_;
+  std::size_t size_ = 0;
+};
+
+}  // namespace drumroll::io

@@ -1,0 +1,29 @@
+#pragma once
+// A whole run: scene set-up, the time loop with its sampling, snapshots, progress and stability
+// watch, and the outputs (run.h5, run.xdmf, summary.json, kinematics.csv).
+#include <string>
+
+#include "scenario/scenario.hpp"
+
+namespace drumroll {
+
+struct RunOptions {
+  std::string out_dir;  // overrides [output] dir
+  int threads = 0;      // 0 = OpenMP default
+  bool profile = false; // print the per-phase timing at the end
+  bool quiet = false;   // no progress lines
+};
+
+enum class RunStatus { Completed, Stopped, Unstable, Interrupted };
+
+struct RunResult {
+  RunStatus status = RunStatus::Completed;
+  std::string message;
+  std::string out_dir;
+  int exit_code() const { return status == RunStatus::Unstable ? 3 : status == RunStatus::Interrupted ? 130 : 0; }
+};
+
+// Throws InputError for bad input; numerical trouble ends the run with status Unstable.
+RunResult run_scenario(const Scenario& s, const RunOptions& options);
+
+}  // namespace drumroll

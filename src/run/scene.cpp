@@ -1,0 +1,217 @@
+#include "run/scene.hpp"
+
+#include <omp.h>
+
+#include <cmath>
+#include <ostream>
+#include <sstream>
+
+#include "io/settled_bed.hpp"
+#include "io/stl_reader.hpp"
+#include "scenario/input_error.hpp"
+
+namespace drumroll {
+
+namespace {
+
+std::shared_ptr<dem::TriangleMesh> load_mesh(const std::string& file, double scale, const Vec3& translate) {
+  auto soup = io::read_stl(file);
+  Vec3 lo = soup[0][0] * scale, hi = lo;
+  for (auto& t : soup)
+    for (Vec3& v : t) {
+      v = v * scale + translate;
+      lo = lo.cwiseMin(v), hi = hi.cwiseMax(v);
+    }
+  const double size = (hi - lo).norm();
+  return std::make_shared<dem::TriangleMesh>(dem::TriangleMesh::from_triangles(soup, 1e-9 * size));
+}
+
+std::string vec_text(const Vec3& v) {
+  std::ostringstream o;
+  o.precision(6);
+  o << "(" << v.x() << ", " << v.y() << ", " << v.z() << ")";
+  return o.str();
+}
+
+// Every grain must start inside its walls and clear of them.
+void check_inside(const Scenario& s, const dem::Particles& p, const std::vector<dem::Wall>& walls,
+                  const std::string& what) {
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const double r = p.props.bound_radius[i];
+    for (const dem::Wall& w : walls) {
+      const double c = dem::wall_clearance(w, p.state.x[i], 2 * r);
+      if (c >= r) continue;
+      std::ostringstream o;
+      o << s.file << ": " << what << " " << p.props.id[i] << " at " << vec_text(p.state.x[i]) << " m "
+        << (c < 0 ? "is outside" : "overlaps") << " wall '" << w.name << "' (clearance " << c
+        << " m, radius " << r << " m)";
+      throw InputError(o.str());
+    }
+  }
+}
+
+void add_explicit(const Scenario& s, dem::Particles& p) {
+  for (const ParticleDef& d : s.particles) {
+    if (d.shape == dem::ShapeKind::Sphere) {
+      dem::SphereSpec sp;
+      sp.radius = d.radius, sp.density = d.density, sp.position = d.position;
+      sp.velocity = d.velocity, sp.angular_velocity = d.angular_velocity, sp.orientation = d.orientation;
+      p.add_sphere(sp);
+    } else {
+      dem::SuperquadricSpec sq;
+      sq.half_axes = d.half_axes, sq.blockiness = d.blockiness, sq.density = d.density;
+      sq.position = d.position, sq.velocity = d.velocity, sq.angular_velocity = d.angular_velocity;
+      sq.orientation = d.orientation;
+      p.add_superquadric(sq);
+    }
+  }
+}
+
+void append(dem::Particles& to, const dem::Particles& from) {
+  for (std::size_t i = 0; i < from.size(); ++i) {
+    to.state.x.push_back(from.state.x[i]);
+    to.state.v.push_back(from.state.v[i]);
+    to.state.omega.push_back(from.state.omega[i]);
+    to.state.q.push_back(from.state.q[i]);
+    to.state.f.push_back(Vec3::Zero());
+    to.state.torque.push_back(Vec3::Zero());
+    to.props.mass.push_back(from.props.mass[i]);
+    to.props.inv_mass.push_back(from.props.inv_mass[i]);
+    to.props.inertia.push_back(from.props.inertia[i]);
+    to.props.inv_inertia.push_back(from.props.inv_inertia[i]);
+    to.props.bound_radius.push_back(from.props.bound_radius[i]);
+    to.props.shape.push_back(from.props.shape[i]);
+    to.props.half_axes.push_back(from.props.half_axes[i]);
+    to.props.blockiness.push_back(from.props.blockiness[i]);
+    to.props.id.push_back(static_cast<std::int64_t>(to.props.id.size()));
+    for (auto& d : to.energy.dissipated) d.push_back(0.0);
+    to.energy.wall_work.push_back(0.0);
+  }
+}
+
+double rms_speed(const dem::Particles& p) {
+  if (p.empty()) return 0;
+  double s = 0;
+  for (const Vec3& v : p.state.v) s += v.squaredNorm();
+  return std::sqrt(s / static_cast<double>(p.size()));
+}
+
+}  // namespace
+
+std::vector<dem::Wall> build_walls(const Scenario& s) {
+  std::vector<dem::Wall> walls;
+  for (const WallDef& d : s.walls) {
+    dem::Wall w;
+    if (d.type == "plane") w = dem::make_plane_wall(d.point, d.normal);
+    else if (d.type == "cylinder") w = dem::make_cylinder_wall(d.origin, d.axis, d.radius, d.length, d.capped);
+    else w = dem::make_mesh_wall(load_mesh(d.file, d.scale, d.translate));
+    w.name = d.name;
+    w.twist.velocity = d.velocity;
+    w.twist.angular_velocity = d.angular_velocity;
+    walls.push_back(std::move(w));
+  }
+  return walls;
+}
+
+dem::Wall build_container_wall(const Scenario& s, const dem::WallPose& pose) {
+  const ContainerDef& c = s.container;
+  dem::Wall w = c.mesh.empty() ? dem::make_cylinder_wall(Vec3::Zero(), Vec3::UnitZ(), c.inner_radius, c.inner_length, true)
+                               : dem::make_mesh_wall(load_mesh(c.mesh, 1.0, Vec3::Zero()));
+  w.name = "container";
+  w.pose = pose;
+  w.torque_reference = pose.origin;
+  w.externally_driven = true;
+  return w;
+}
+
+Scene build_scene(const Scenario& s, const std::optional<dem::WallPose>& container_pose, std::ostream& log) {
+  Scene scene;
+  std::vector<dem::Wall> walls = build_walls(s);
+  const dem::Wall* container = nullptr;
+  if (s.container.present) {
+    walls.push_back(build_container_wall(s, *container_pose));
+    scene.container_wall = static_cast<int>(walls.size()) - 1;
+  }
+  if (scene.container_wall >= 0) container = &walls[scene.container_wall];
+  else
+    for (const dem::Wall& w : walls)
+      if (w.kind == dem::WallKind::Cylinder) { container = &w; break; }
+
+  dem::Particles particles;
+  add_explicit(s, particles);
+  check_inside(s, particles, walls, "particle");
+  bool needs_settling = false;
+  if (s.population.present) {
+    dem::Particles bed;
+    if (!s.population.from.empty()) {
+      // Beds are stored in the frame of the scenario's [container], if it has one.
+      const dem::WallPose frame = scene.container_wall >= 0 ? container->pose : dem::WallPose{};
+      bed = io::read_settled_bed(s.population.from, frame);
+      check_inside(s, bed, walls, "settled grain (from " + s.population.from + ")");
+      log << "loaded " << bed.size() << " settled grains from " << s.population.from << "\n";
+    } else {
+      PopulationInfo info;
+      bed = generate_population(s.population, walls, container, s.simulation.gravity, s.file, info);
+      scene.population = info;
+      needs_settling = s.population.settle_time > 0;
+      log << "generated " << info.count << " grains (" << info.mass * 1e3 << " g, solid volume "
+          << info.solid_volume * 1e6 << " cm^3";
+      if (info.container_volume > 0) log << ", bed ~" << 100 * info.bed_fill() << " % of the container at packing " << info.packing_fraction;
+      log << ")\n";
+    }
+    append(particles, bed);
+  }
+
+  scene.limits = dem::step_limits(particles, s.particle_law, s.wall_law);
+  if (s.simulation.dt) {
+    scene.dt = *s.simulation.dt;
+    if (scene.dt > scene.limits.critical) {
+      std::ostringstream o;
+      o << s.file << ": key 'simulation.dt' = " << scene.dt << ": exceeds the critical step "
+        << scene.limits.critical << " s (stability limit of the stiffest contact of the lightest grain); use dt <= "
+        << scene.limits.critical << " or set dt_fraction < 1";
+      throw InputError(o.str());
+    }
+  } else {
+    scene.dt = std::isfinite(scene.limits.critical) ? s.simulation.dt_fraction * scene.limits.critical : 1e-5;
+  }
+  log << "time step " << scene.dt << " s = " << scene.dt / scene.limits.critical << " x critical step "
+      << scene.limits.critical << " s; contact duration " << scene.limits.contact_duration << " s ("
+      << scene.limits.contact_duration / scene.dt << " steps per contact)\n";
+
+  dem::WorldSettings ws;
+  ws.dt = scene.dt;
+  ws.gravity = s.simulation.gravity;
+  ws.skin = s.simulation.skin;
+  ws.sort_every = s.simulation.sort_every;
+  scene.world = std::make_unique<dem::World>(std::move(particles), std::move(walls), s.particle_law, s.wall_law, ws);
+  dem::World& world = *scene.world;
+  world.initialize();
+
+  if (needs_settling) {
+    SettlingInfo info;
+    const double t0 = omp_get_wtime();
+    const std::int64_t check = std::max<std::int64_t>(1, static_cast<std::int64_t>(2e-3 / scene.dt));
+    const double min_time = std::min(s.population.settle_time, 0.05);
+    while (world.time() < s.population.settle_time) {
+      for (std::int64_t k = 0; k < check; ++k) world.step();
+      info.rms_speed = rms_speed(world.particles());
+      if (world.time() >= min_time && info.rms_speed < s.population.settle_speed) break;
+    }
+    info.time = world.time();
+    info.steps = world.steps();
+    info.wall_time = omp_get_wtime() - t0;
+    log << "settled for " << info.time << " s (" << info.steps << " steps, " << info.wall_time
+        << " s wall), rms grain speed " << info.rms_speed << " m/s\n";
+    scene.settling = info;
+    if (!s.population.save_settled.empty()) {
+      const dem::WallPose frame = scene.container_wall >= 0 ? world.walls()[scene.container_wall].pose : dem::WallPose{};
+      io::write_settled_bed(s.population.save_settled, world.particles(), frame);
+      log << "settled bed saved to " << s.population.save_settled << "\n";
+    }
+    world.restart_clock_and_ledger();
+  }
+  return scene;
+}
+
+}  // namespace drumroll

@@ -1,0 +1,40 @@
+#pragma once
+// summary.json: what a run did and what it found, for people and for sweeps.
+#include <iosfwd>
+#include <string>
+
+#include "coupling/container_log.hpp"
+#include "dem/world.hpp"
+#include "run/run.hpp"
+#include "run/scene.hpp"
+
+namespace drumroll {
+
+struct RunTiming {
+  double loop_seconds = 0;   // the time loop only
+  double total_seconds = 0;  // including set-up and settling
+};
+
+class SummaryBuilder {
+ public:
+  SummaryBuilder(const Scenario& s, const Scene& scene, const dem::World& world)
+      : s_(s), scene_(scene), world_(world) {}
+  void set_container(const coupling::ContainerLog* log, double mass, double inertia, double initial_energy) {
+    log_ = log, container_mass_ = mass, container_inertia_ = inertia, container_e0_ = initial_energy;
+  }
+  // Balance of grains and container together, relative to their initial energy.
+  double system_balance_error(const dem::EnergyTotals& e, const coupling::ContainerSample& c) const;
+  void write(const std::string& path, const RunResult& r, const RunTiming& timing, double worst_error) const;
+  void print(std::ostream& o, const RunResult& r) const;
+
+ private:
+  const Scenario& s_;
+  const Scene& scene_;
+  const dem::World& world_;
+  const coupling::ContainerLog* log_ = nullptr;
+  double container_mass_ = 0, container_inertia_ = 0, container_e0_ = 0;
+};
+
+void print_profile(std::ostream& o, const dem::Profile& p, double loop_seconds, std::int64_t steps, std::size_t particles);
+
+}  // namespace drumroll

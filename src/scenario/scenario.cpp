@@ -1,0 +1,295 @@
+#include "scenario/scenario.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "scenario/input_error.hpp"
+#include "scenario/table_reader.hpp"
+
+namespace drumroll {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Paths in a scenario are relative to the scenario file.
+std::string resolve(const std::string& scenario_file, const std::string& p) {
+  if (p.empty() || fs::path(p).is_absolute()) return p;
+  return (fs::path(scenario_file).parent_path() / p).lexically_normal().string();
+}
+
+void apply_override(toml::table& root, const Override& o, const std::string& file) {
+  toml::table* t = &root;
+  std::string key = o.key;
+  std::size_t dot;
+  while ((dot = key.find('.')) != std::string::npos) {
+    const std::string head = key.substr(0, dot);
+    key = key.substr(dot + 1);
+    toml::node* n = t->get(head);
+    if (!n) {
+      t->insert(head, toml::table{});
+      n = t->get(head);
+    }
+    if (!n->is_table()) throw_key_error("--set", o.key, o.value, "'" + head + "' is not a table in " + file);
+    t = n->as_table();
+  }
+  toml::table parsed;
+  try {
+    parsed = toml::parse("v = " + o.value);
+  } catch (const toml::parse_error&) {
+    parsed.insert("v", o.value);  // a bare word is a string
+  }
+  t->insert_or_assign(key, *parsed.get("v"));
+}
+
+dem::ContactLaw read_law(TableReader& t, const dem::ContactLaw& base) {
+  dem::ContactLaw law = base;
+  law.k_n = t.number("k_n", dim::kStiffness, base.k_n, Bounds::positive());
+  // k_t follows k_n (2/7) unless it is given, also when only the wall's k_n is overridden.
+  const double kt_default = t.has("k_n") ? law.k_n * 2.0 / 7.0 : base.k_t;
+  law.k_t = t.number("k_t", dim::kStiffness, kt_default, Bounds::positive());
+  law.restitution = t.number("restitution", dim::kNone, base.restitution, Bounds::open_closed(0, 1));
+  law.friction = t.number("friction", dim::kNone, base.friction, Bounds::non_negative());
+  law.tangential_damping_ratio =
+      t.number("tangential_damping_ratio", dim::kNone, base.tangential_damping_ratio, Bounds::non_negative());
+  law.clip_attractive = t.boolean("clip_attractive", base.clip_attractive);
+  return law;
+}
+
+dem::ShapeKind read_shape(TableReader& t, const std::string& fallback) {
+  return t.string("shape", fallback, {"sphere", "superquadric"}) == "sphere" ? dem::ShapeKind::Sphere
+                                                                            : dem::ShapeKind::Superquadric;
+}
+
+ParticleDef read_particle(TableReader& t) {
+  ParticleDef p;
+  p.shape = read_shape(t, "sphere");
+  if (p.shape == dem::ShapeKind::Sphere) {
+    p.radius = t.number("radius", dim::kLength, std::nullopt, Bounds::positive());
+  } else {
+    const auto h = t.numbers("half_axes", dim::kLength, 3, std::nullopt, Bounds::positive());
+    p.half_axes = Vec3(h[0], h[1], h[2]);
+    p.blockiness = t.number("blockiness", dim::kNone, std::nullopt, Bounds::closed(2, 50));
+  }
+  p.density = t.number("density", dim::kDensity, std::nullopt, Bounds::positive());
+  p.position = t.vec3("position", dim::kLength, std::nullopt);
+  p.velocity = t.vec3("velocity", dim::kVelocity, Vec3::Zero());
+  p.angular_velocity = t.vec3("angular_velocity", dim::kRate, Vec3::Zero());
+  const auto q = t.numbers("orientation", dim::kNone, 4, std::vector<double>{1, 0, 0, 0});
+  p.orientation = Quat(q[0], q[1], q[2], q[3]);
+  if (p.orientation.norm() < 1e-12) t.fail("orientation", "must be a non-zero quaternion [w, x, y, z]");
+  p.orientation.normalize();
+  t.finish();
+  return p;
+}
+
+PopulationDef read_population(TableReader& t, const std::string& file) {
+  PopulationDef p;
+  p.present = true;
+  p.from = resolve(file, t.string("from", ""));
+  p.save_settled = resolve(file, t.string("save_settled", ""));
+  p.shape = read_shape(t, "sphere");
+  p.count = t.optional_integer("count", 0, 50'000'000);
+  p.fill = t.optional_number("fill", dim::kNone, Bounds::open_closed(0, 1));
+  if (p.count && p.fill) t.fail("fill", "give either 'count' or 'fill', not both");
+  if (!p.count && !p.fill && p.from.empty()) t.fail("count", "a population needs 'count', 'fill' or 'from'");
+  p.packing_fraction = t.number("packing_fraction", dim::kNone, 0.6, Bounds::open_closed(0, 0.75));
+  p.density = t.number("density", dim::kDensity, 1600.0, Bounds::positive());
+  p.seed = static_cast<std::uint64_t>(t.integer("seed", 1, 0));
+  if (p.shape == dem::ShapeKind::Sphere) {
+    if (t.has("radius")) {
+      p.radius_min = p.radius_max = t.number("radius", dim::kLength, std::nullopt, Bounds::positive());
+    } else if (p.from.empty() || t.has("radius_min")) {
+      p.radius_min = t.number("radius_min", dim::kLength, std::nullopt, Bounds::positive());
+      p.radius_max = t.number("radius_max", dim::kLength, std::nullopt, Bounds::positive());
+      if (p.radius_max < p.radius_min) t.fail("radius_max", "must be >= radius_min");
+    }
+  } else {
+    p.major_axis_min = t.number("major_axis_min", dim::kLength, p.major_axis_min, Bounds::positive());
+    p.major_axis_max = t.number("major_axis_max", dim::kLength, p.major_axis_max, Bounds::positive());
+    if (p.major_axis_max < p.major_axis_min) t.fail("major_axis_max", "must be >= major_axis_min");
+    p.major_axis_is_full_length = t.string("major_axis_is", "full_length", {"full_length", "half_length"}) == "full_length";
+    p.aspect_min = t.number("aspect_min", dim::kNone, p.aspect_min, Bounds::open_closed(0, 1));
+    p.aspect_max = t.number("aspect_max", dim::kNone, p.aspect_max, Bounds::open_closed(0, 1));
+    if (p.aspect_max < p.aspect_min) t.fail("aspect_max", "must be >= aspect_min");
+    p.blockiness_min = t.number("blockiness_min", dim::kNone, p.blockiness_min, Bounds::closed(2, 50));
+    p.blockiness_max = t.number("blockiness_max", dim::kNone, p.blockiness_max, Bounds::closed(2, 50));
+    if (p.blockiness_max < p.blockiness_min) t.fail("blockiness_max", "must be >= blockiness_min");
+  }
+  if (t.has("region_min") || t.has("region_max")) {
+    p.region_min = t.vec3("region_min", dim::kLength, std::nullopt);
+    p.region_max = t.vec3("region_max", dim::kLength, std::nullopt);
+    if (((*p.region_max - *p.region_min).array() <= 0).any())
+      t.fail("region_max", "must exceed region_min in every coordinate");
+  }
+  p.settle_time = t.number("settle_time", dim::kTime, p.settle_time, Bounds::non_negative());
+  p.settle_speed = t.number("settle_speed", dim::kVelocity, p.settle_speed, Bounds::positive());
+  t.finish();
+  return p;
+}
+
+WallDef read_wall(TableReader& t, const std::string& file) {
+  WallDef w;
+  w.type = t.string("type", std::nullopt, {"plane", "cylinder", "mesh"});
+  w.name = t.string("name", w.type);
+  if (w.type == "plane") {
+    w.point = t.vec3("point", dim::kLength, Vec3::Zero());
+    w.normal = t.vec3("normal", dim::kNone, std::nullopt);
+    if (w.normal.norm() < 1e-12) t.fail("normal", "must be a non-zero vector");
+  } else if (w.type == "cylinder") {
+    w.origin = t.vec3("origin", dim::kLength, Vec3::Zero());
+    w.axis = t.vec3("axis", dim::kNone, Vec3::UnitZ());
+    if (w.axis.norm() < 1e-12) t.fail("axis", "must be a non-zero vector");
+    w.radius = t.number("radius", dim::kLength, std::nullopt, Bounds::positive());
+    w.length = t.number("length", dim::kLength, std::nullopt, Bounds::positive());
+    w.capped = t.boolean("capped", true);
+  } else {
+    w.file = resolve(file, t.string("file", std::nullopt));
+    if (!fs::exists(w.file)) t.fail("file", "mesh file not found: " + w.file);
+    w.scale = t.number("scale", dim::kNone, 1.0, Bounds::positive());
+    w.translate = t.vec3("translate", dim::kLength, Vec3::Zero());
+  }
+  w.velocity = t.vec3("velocity", dim::kVelocity, Vec3::Zero());
+  w.angular_velocity = t.vec3("angular_velocity", dim::kRate, Vec3::Zero());
+  t.finish();
+  return w;
+}
+
+void read_rigid(TableReader& root, Scenario& s, const std::string& file) {
+  if (root.has_table("ramp")) {
+    TableReader t = root.table("ramp");
+    s.ramp.present = true;
+    s.ramp.angle_deg = t.number("angle_deg", dim::kNone, s.ramp.angle_deg, Bounds::closed(0, 80));
+    s.ramp.length = t.number("length", dim::kLength, s.ramp.length, Bounds::positive());
+    s.ramp.friction = t.number("friction", dim::kNone, s.ramp.friction, Bounds::non_negative());
+    s.ramp.restitution = t.number("restitution", dim::kNone, s.ramp.restitution, Bounds::closed(0, 1));
+    t.finish();
+  }
+  if (root.has_table("floor")) {
+    TableReader t = root.table("floor");
+    s.floor.length = t.number("length", dim::kLength, s.floor.length, Bounds::positive());
+    t.finish();
+  }
+  if (root.has_table("container")) {
+    TableReader t = root.table("container");
+    ContainerDef& c = s.container;
+    c.present = true;
+    c.inner_radius = t.number("inner_radius", dim::kLength, c.inner_radius, Bounds::positive());
+    c.inner_length = t.number("inner_length", dim::kLength, c.inner_length, Bounds::positive());
+    c.outer_radius = t.number("outer_radius", dim::kLength, c.outer_radius, Bounds::positive());
+    if (c.outer_radius < c.inner_radius) t.fail("outer_radius", "must be >= inner_radius");
+    c.mass = t.optional_number("mass", dim::kMass, Bounds::positive());
+    c.inertia = t.optional_number("inertia", dim::kInertia, Bounds::positive());
+    c.wall_thickness = t.optional_number("wall_thickness", dim::kLength, Bounds::positive());
+    c.density = t.optional_number("density", dim::kDensity, Bounds::positive());
+    if (!c.mass && !(c.wall_thickness && c.density))
+      t.fail("mass", "give 'mass' (and optionally 'inertia'), or 'wall_thickness' and 'density'");
+    c.rolling_resistance = t.number("rolling_resistance", dim::kNone, 0.0, Bounds::non_negative());
+    c.start_distance = t.optional_number("start_distance", dim::kLength, Bounds::non_negative());
+    c.start_height = t.optional_number("start_height", dim::kLength, Bounds::non_negative());
+    if (c.start_distance && c.start_height) t.fail("start_height", "give start_distance or start_height, not both");
+    c.mesh = resolve(file, t.string("mesh", ""));
+    if (!c.mesh.empty() && !fs::exists(c.mesh)) t.fail("mesh", "mesh file not found: " + c.mesh);
+    c.frozen_fill = t.boolean("frozen_fill", false);
+    t.finish();
+  }
+  if (root.has_table("motion")) {
+    TableReader t = root.table("motion");
+    s.motion.mode = t.string("mode", "free", {"free", "prescribed"});
+    s.motion.kinematics = resolve(file, t.string("kinematics", ""));
+    if (s.motion.mode == "prescribed" && s.motion.kinematics.empty())
+      t.fail("kinematics", "prescribed motion needs a kinematics CSV file (t, vx, vy, omega)");
+    if (!s.motion.kinematics.empty() && !fs::exists(s.motion.kinematics))
+      t.fail("kinematics", "file not found: " + s.motion.kinematics);
+    s.motion.substeps = static_cast<int>(t.integer("substeps", 1, 1, 100000));
+    t.finish();
+  }
+  if (root.has_table("stop")) {
+    TableReader t = root.table("stop");
+    s.stop.speed = t.number("speed", dim::kVelocity, s.stop.speed, Bounds::positive());
+    s.stop.spin = t.number("spin", dim::kRate, s.stop.spin, Bounds::positive());
+    s.stop.hold = t.number("hold", dim::kTime, s.stop.hold, Bounds::non_negative());
+    s.stop.end_run = t.boolean("end_run", s.stop.end_run);
+    t.finish();
+  }
+  if ((s.ramp.present || root.has_table("floor") || s.motion.mode == "prescribed") && !s.container.present)
+    throw InputError(file + ": [ramp], [floor] and [motion] need a [container]");
+  if (s.container.present && s.motion.mode == "free" && !s.ramp.present)
+    throw InputError(file + ": a free-rolling [container] needs a [ramp]");
+}
+
+}  // namespace
+
+Scenario parse_scenario(const std::string& text, const std::string& file,
+                        const std::vector<Override>& overrides) {
+  toml::table root_table;
+  try {
+    root_table = toml::parse(text, file);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream o;
+    o << file << ":" << e.source().begin.line << ": not valid TOML: " << e.description();
+    throw InputError(o.str());
+  }
+  for (const Override& o : overrides) apply_override(root_table, o, file);
+
+  Scenario s;
+  s.file = file;
+  s.name = fs::path(file).stem().string();
+  TableReader root(file, root_table, "");
+
+  if (root.has_table("simulation")) {
+    TableReader t = root.table("simulation");
+    SimulationDef& d = s.simulation;
+    d.dt = t.optional_number("dt", dim::kTime, Bounds::positive());
+    if (d.dt && t.has("dt_fraction")) t.fail("dt_fraction", "give either 'dt' or 'dt_fraction', not both");
+    d.dt_fraction = t.number("dt_fraction", dim::kNone, d.dt_fraction, Bounds::open_closed(0, 1));
+    d.t_end = t.number("t_end", dim::kTime, d.t_end, Bounds::positive());
+    d.gravity = t.vec3("gravity", dim::kAcceleration, d.gravity);
+    d.skin = t.number("skin", dim::kLength, 0.0, Bounds::non_negative());
+    d.sort_every = static_cast<int>(t.integer("sort_every", d.sort_every, 0, 1000000));
+    d.instability_threshold =
+        t.number("instability_threshold", dim::kNone, d.instability_threshold, Bounds::positive());
+    t.finish();
+  }
+  if (root.has_table("contact")) {
+    TableReader t = root.table("contact");
+    s.particle_law = read_law(t, dem::ContactLaw{});
+    s.wall_law = s.particle_law;
+    if (t.has_table("wall")) {
+      TableReader w = t.table("wall");
+      s.wall_law = read_law(w, s.particle_law);
+      w.finish();
+    }
+    t.finish();
+  }
+  for (TableReader& t : root.array_of_tables("particle")) s.particles.push_back(read_particle(t));
+  if (root.has_table("particles")) {
+    TableReader t = root.table("particles");
+    s.population = read_population(t, file);
+  }
+  for (TableReader& t : root.array_of_tables("wall")) s.walls.push_back(read_wall(t, file));
+  if (root.has_table("output")) {
+    TableReader t = root.table("output");
+    s.output.dir = t.string("dir", "");
+    s.output.series_every = t.number("series_every", dim::kTime, s.output.series_every, Bounds::positive());
+    s.output.snapshot_every = t.number("snapshot_every", dim::kTime, 0.0, Bounds::non_negative());
+    s.output.progress_every = t.number("progress_every", dim::kTime, 2.0, Bounds::positive());
+    t.finish();
+  }
+  read_rigid(root, s, file);
+  root.finish();
+  if (s.particles.empty() && !s.population.present && !s.container.present && s.walls.empty())
+    throw InputError(file + ": the scenario has no particles and no walls");
+  return s;
+}
+
+Scenario load_scenario(const std::string& file, const std::vector<Override>& overrides) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file + ": cannot read the scenario file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_scenario(ss.str(), file, overrides);
+}
+
+}  // namespace drumroll

@@ -42,6 +42,7 @@ enable_testing()
 file(GLOB_RECURSE DRUMROLL_TESTS CONFIGURE_DEPENDS tests/*.cpp)
 add_executable(drumroll_tests ${DRUMROLL_TESTS})
 target_link_libraries(drumroll_tests PRIVATE drumroll_core Catch2::Catch2)
+target_include_directories(drumroll_tests PRIVATE tests)
 target_compile_definitions(drumroll_tests PRIVATE
   DRUMROLL_SOURCE_DIR="${CMAKE_SOURCE_DIR}" DRUMROLL_BINARY="$<TARGET_FILE:drumroll>")
 add_dependencies(drumroll_tests drumroll)

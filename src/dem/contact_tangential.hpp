@@ -2,13 +2,14 @@
 // Tangential contact force, paper eq. (2): F_t = min(mu F_n, k_t int v_t dt + C_t v_t).
 // The spring displacement xi is integrated over the life of the contact and kept between steps;
 // each step it is first rotated into the current tangent plane (magnitude preserved, so rotation
-// stores or releases no energy). When the trial force exceeds the Coulomb limit the contact
-// slides: the force is capped at mu F_n and the spring is truncated so that it alone carries the
-// capped force (the dashpot is idle while sliding). While sticking the loss is the dashpot's,
-// C_t |v_t|^2 dt. While sliding it is the work the friction force extracts from the relative
-// motion less the change of the stored spring energy; counting instead the energy truncated
-// from the trial spring would also count the trial increment (k_t |v_t dt|^2 / 2 per step),
-// which the capped force never did work for: a first-order error in the ledger.
+// stores or releases no energy). When the trial force (spring + dashpot) exceeds the Coulomb
+// limit the contact slides: spring and dashpot are both scaled by s = mu F_n / |trial| < 1, so
+// the total is capped at the limit and the spring is truncated, never stretched.
+// Losses over the step: the dashpot's, s C_t |v_t|^2 dt; and while sliding, the work the
+// friction force extracts from the relative motion less the dashpot's share and the change of
+// the stored spring energy (non-negative by construction; counting instead the energy truncated
+// from the trial spring would also count the trial increment k_t |v_t dt|^2 / 2, which the capped
+// force never did work for: a first-order error in the ledger).
 #include <algorithm>
 #include <cmath>
 
@@ -45,9 +46,12 @@ inline TangentialForce tangential_force(const ContactLaw& law, Vec3& xi, const V
   const double limit = law.friction * std::max(normal_force, 0.0);
   const double trial2 = trial.squaredNorm();
   if (trial2 > limit * limit) {
-    out.force = trial * (limit / std::sqrt(trial2));
-    xi = -out.force / law.k_t;
-    out.sliding_energy = -out.force.dot(vt_end) * dt - (0.5 * law.k_t * xi.squaredNorm() - stored_before);
+    const double scale = limit / std::sqrt(trial2);
+    out.force = trial * scale;
+    xi *= scale;
+    out.dashpot_energy = scale * c_t * vt_end.squaredNorm() * dt;
+    out.sliding_energy = -out.force.dot(vt_end) * dt - out.dashpot_energy -
+                         (0.5 * law.k_t * xi.squaredNorm() - stored_before);
   } else {
     out.force = trial;
     out.dashpot_energy = c_t * vt_end.squaredNorm() * dt;

@@ -1,5 +1,6 @@
 #include "dem/integrator.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace drumroll::dem {
@@ -42,18 +43,27 @@ void free_rotation(Quat& q, Vec3& L, const Vec3& inertia, double dt) {
   q.normalize();
 }
 
-void kick_drift(Particles& p, double dt) {
+double kick_drift(Particles& p, double dt) {
   ParticleState& s = p.state;
   const ParticleProperties& pr = p.props;
   const std::size_t n = p.size();
   const double h = 0.5 * dt;
-#pragma omp parallel for schedule(static)
+  double vmax2 = 0;
+#pragma omp parallel for schedule(static) reduction(max : vmax2)
   for (std::size_t i = 0; i < n; ++i) {
     s.v[i] += h * pr.inv_mass[i] * s.f[i];
     s.x[i] += dt * s.v[i];
+    vmax2 = std::max(vmax2, s.v[i].squaredNorm());
     if (isotropic(pr, i)) {
       s.omega[i] += h * pr.inv_inertia[i].x() * s.torque[i];
-      s.q[i] = rotate_world(s.q[i], s.omega[i], dt);
+      // A sphere's orientation never feeds back into its dynamics; it is tracked for output
+      // only, so the cheaper first-order update q += dt/2 (0, omega) q, renormalised, is enough.
+      const Vec3 w = h * s.omega[i];
+      const Quat& q0 = s.q[i];
+      Quat dq;
+      dq.w() = -w.dot(q0.vec());
+      dq.vec() = q0.w() * w + w.cross(q0.vec());
+      s.q[i] = Quat(q0.w() + dq.w(), q0.x() + dq.x(), q0.y() + dq.y(), q0.z() + dq.z()).normalized();
     } else {
       Vec3 L = pr.inertia[i].cwiseProduct(s.q[i].conjugate() * s.omega[i]) +
                h * (s.q[i].conjugate() * s.torque[i]);
@@ -61,6 +71,7 @@ void kick_drift(Particles& p, double dt) {
       s.omega[i] = s.q[i] * L.cwiseQuotient(pr.inertia[i]);
     }
   }
+  return std::sqrt(vmax2);
 }
 
 void kick(Particles& p, double dt) {

@@ -12,7 +12,8 @@
 namespace drumroll::dem {
 
 // v += dt/2 f/m, x += dt v; angular half kick and the free rotation over dt.
-void kick_drift(Particles& p, double dt);
+// Returns the largest grain speed over the drift, for the neighbour-list staleness bound.
+double kick_drift(Particles& p, double dt);
 // v += dt/2 f/m; angular half kick.
 void kick(Particles& p, double dt);
 

@@ -52,6 +52,19 @@ void select_mesh_contacts(const TriangleMesh& mesh, const WallCandidate*, MeshHi
       }
     h.keep = (owner == q);
   }
+  // A closest point exactly on a shared edge or vertex may, by round-off, be reported as inside
+  // both faces. Contacts at the same point with the same normal are one contact.
+  for (int q = 0; q < count; ++q) {
+    if (!hits[q].keep) continue;
+    const double tol2 = 1e-18 + 1e-20 * hits[q].closest.squaredNorm();
+    for (int p = 0; p < q; ++p)
+      if (hits[p].keep && (hits[p].closest - hits[q].closest).squaredNorm() < tol2 &&
+          hits[p].g.normal.dot(hits[q].g.normal) > 1.0 - 1e-9) {
+        const bool q_hist = history[q].xi.squaredNorm() > 0, p_hist = history[p].xi.squaredNorm() > 0;
+        if (q_hist && !p_hist) hits[p].keep = false;
+        else { hits[q].keep = false; break; }
+      }
+  }
 }
 
 }  // namespace drumroll::dem

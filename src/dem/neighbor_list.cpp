@@ -3,13 +3,13 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace drumroll::dem {
 
 void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& bound_radius,
                          double skin) {
   const std::int32_t n = static_cast<std::int32_t>(x.size());
-  skin_ = skin;
   x_at_build_ = x;
   double rmax = 0;
   for (double r : bound_radius) rmax = std::max(rmax, r);
@@ -71,21 +71,24 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
   for (std::size_t k = 0; k < partner.size(); ++k) in_entry[fill[partner[k]]++] = static_cast<std::int32_t>(k);
 }
 
-bool NeighborList::stale(const std::vector<Vec3>& x) const {
-  const std::size_t n = x.size();
-  if (n != x_at_build_.size()) return true;
-  if (n < 2) return false;
-  // Centre of the displacements' bounding box: max |d_i - c| is then at most the true radius of
-  // the displacement cloud times sqrt(3), and |d_i - d_j| <= 2 max |d - c| for every pair.
-  Vec3 lo = x[0] - x_at_build_[0], hi = lo;
-  for (std::size_t i = 1; i < n; ++i) {
+double NeighborList::closing_bound(const std::vector<Vec3>& x) const {
+  const std::int64_t n = static_cast<std::int64_t>(x.size());
+  if (x.size() != x_at_build_.size()) return HUGE_VAL;
+  if (n < 2) return 0.0;
+  // Centre c of the displacements' bounding box; |d_i - d_j| <= 2 max |d - c| for every pair.
+  // (min/max reductions do not depend on the order, so the answer is thread-count independent.)
+  double lx = HUGE_VAL, ly = HUGE_VAL, lz = HUGE_VAL, hx = -HUGE_VAL, hy = -HUGE_VAL, hz = -HUGE_VAL;
+#pragma omp parallel for schedule(static) reduction(min : lx, ly, lz) reduction(max : hx, hy, hz)
+  for (std::int64_t i = 0; i < n; ++i) {
     const Vec3 d = x[i] - x_at_build_[i];
-    lo = lo.cwiseMin(d), hi = hi.cwiseMax(d);
+    lx = std::min(lx, d.x()), ly = std::min(ly, d.y()), lz = std::min(lz, d.z());
+    hx = std::max(hx, d.x()), hy = std::max(hy, d.y()), hz = std::max(hz, d.z());
   }
-  const Vec3 c = 0.5 * (lo + hi);
+  const Vec3 c(0.5 * (lx + hx), 0.5 * (ly + hy), 0.5 * (lz + hz));
   double worst = 0;
-  for (std::size_t i = 0; i < n; ++i) worst = std::max(worst, (x[i] - x_at_build_[i] - c).squaredNorm());
-  return 4.0 * worst > skin_ * skin_;
+#pragma omp parallel for schedule(static) reduction(max : worst)
+  for (std::int64_t i = 0; i < n; ++i) worst = std::max(worst, (x[i] - x_at_build_[i] - c).squaredNorm());
+  return 2.0 * std::sqrt(worst);
 }
 
 std::int64_t NeighborList::find(std::int32_t i, std::int32_t j) const {

@@ -16,10 +16,10 @@ class NeighborList {
  public:
   void build(const std::vector<Vec3>& x, const std::vector<double>& bound_radius, double skin);
 
-  // True once some pair may have closed its gap by more than the skin since the last build.
-  // Displacements are measured from their common mean drift, so a fill translating with its
-  // container does not force rebuilds.
-  bool stale(const std::vector<Vec3>& x) const;
+  // Upper bound on how much any pair can have closed its gap since the build; the list is
+  // stale once it exceeds the skin. Displacements are measured from their common drift, so a
+  // fill translating with its container does not force rebuilds.
+  double closing_bound(const std::vector<Vec3>& x) const;
 
   std::size_t entries() const { return partner.size(); }
   // Entry index of pair (i, j), i < j, or -1.
@@ -35,7 +35,6 @@ class NeighborList {
  private:
   CellGrid grid_;
   std::vector<Vec3> x_at_build_;
-  double skin_ = 0.0;
 };
 
 }  // namespace drumroll::dem

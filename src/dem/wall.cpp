@@ -10,15 +10,30 @@ void Wall::advance(double dt) {
   pose.orientation = rotate_world(pose.orientation, twist.angular_velocity, dt);
 }
 
-Vec3 Wall::gap_key(const Vec3& p) const {
-  const Vec3 l = to_local(p);
+double Wall::surface_speed_bound(double reach) const {
+  const Vec3& V = twist.velocity;
+  const Vec3& W = twist.angular_velocity;
   switch (kind) {
-    case WallKind::Plane: return Vec3(l.dot(plane.normal), 0, 0);
-    case WallKind::Cylinder: return Vec3(std::hypot(l.x(), l.y()), l.z(), 0);
+    case WallKind::Plane: {
+      const Vec3 n = direction_to_world(plane.normal);
+      return std::abs(V.dot(n)) + (W - W.dot(n) * n).norm() * reach;
+    }
+    case WallKind::Cylinder: {
+      const Vec3 a = direction_to_world(Vec3::UnitZ());
+      const double extent = std::hypot(cylinder.radius, 0.5 * cylinder.length);
+      return V.norm() + (W - W.dot(a) * a).norm() * extent;
+    }
     case WallKind::Mesh: break;
   }
-  return l;
+  return V.norm() + W.norm() * mesh->max_vertex_distance();
 }
+
+Vec3 Wall::gap_key(const Vec3& p) const { return GapKeyFrame(*this)(p); }
+
+GapKeyFrame::GapKeyFrame(const Wall& w)
+    : kind(w.kind), origin(w.pose.origin),
+      direction(w.kind == WallKind::Plane ? w.direction_to_world(w.plane.normal) : w.direction_to_world(Vec3::UnitZ())),
+      to_local(w.pose.orientation.conjugate().toRotationMatrix()) {}
 
 double wall_clearance(const Wall& w, const Vec3& p, double cap) {
   const Vec3 l = w.to_local(p);

@@ -2,6 +2,8 @@
 // Walls: rigid surfaces with a pose and a twist. Geometry is stored in the wall's own frame, so a
 // moving wall (a rotating drum, a rolling container) is moved by updating one pose, never its
 // triangles. Each wall sums the loads its contacts put on it during a step.
+#include <algorithm>
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -68,7 +70,34 @@ class Wall {
 
   // The quantity whose change bounds how much a particle's gap to this wall may have changed:
   // signed distance for a plane, (rho, z) for a cylinder, the local position for a mesh.
+  // A cylinder spinning about its own axis leaves (rho, z), hence its contact lists, unchanged.
   Vec3 gap_key(const Vec3& world_point) const;
+
+  // Upper bound on how fast any point of the surface near the grains moves, ignoring motions
+  // that leave the surface in place (a cylinder spinning about its axis, a plane sliding in
+  // itself). `reach` bounds the distance of the grains from the wall origin. [m/s]
+  double surface_speed_bound(double reach) const;
+};
+
+// A wall's pose prepared for evaluating gap keys of many points (no quaternion per point).
+struct GapKeyFrame {
+  WallKind kind;
+  Vec3 origin;
+  Vec3 direction;  // plane normal or cylinder axis, world frame
+  Mat3 to_local;   // world -> wall frame rotation
+  explicit GapKeyFrame(const Wall& w);
+  Vec3 operator()(const Vec3& p) const {
+    const Vec3 d = p - origin;
+    switch (kind) {
+      case WallKind::Plane: return Vec3(d.dot(direction), 0, 0);
+      case WallKind::Cylinder: {
+        const double z = d.dot(direction);
+        return Vec3(std::sqrt(std::max(d.squaredNorm() - z * z, 0.0)), z, 0);
+      }
+      case WallKind::Mesh: break;
+    }
+    return to_local * d;
+  }
 };
 
 // Signed clearance of a point from a wall: distance to the surface, negative on the wrong side

@@ -62,9 +62,10 @@ void World::restart_clock_and_ledger() {
 void World::step() {
   if (!initialized_) initialize();
   const double dt = settings_.dt;
+  double max_speed = 0;
   {
     ScopedTimer t(profile_.integrate);
-    kick_drift(particles_, dt);  // v(n+1/2), x(n+1), q(n+1)
+    max_speed = kick_drift(particles_, dt);  // v(n+1/2), x(n+1), q(n+1)
   }
   {
     ScopedTimer t(profile_.walls_move);
@@ -72,7 +73,7 @@ void World::step() {
   }
   {
     ScopedTimer t(profile_.neighbors);
-    if (contacts_stale()) rebuild_contacts();
+    if (contacts_stale(max_speed)) rebuild_contacts();
   }
   compute_forces(dt);  // contacts at x(n+1) with v(n+1/2); losses of the step into the ledger
   {
@@ -97,19 +98,41 @@ void World::advance_walls() {
     if (!w.externally_driven) w.advance(settings_.dt);
 }
 
-bool World::contacts_stale() const {
-  if (nlist_.stale(particles_.state.x)) return true;
-  const auto& x = particles_.state.x;
-  const double skin2 = settings_.skin * settings_.skin;
-  for (std::size_t w = 0; w < walls_.size(); ++w) {
-    const auto& keys = wall_list_.key_at_build[w];
-    bool stale = false;
-#pragma omp parallel for schedule(static) reduction(|| : stale)
-    for (std::size_t i = 0; i < x.size(); ++i)
-      stale = stale || (walls_[w].gap_key(x[i]) - keys[i]).squaredNorm() > skin2;
-    if (stale) return true;
-  }
+bool World::contacts_stale(double max_speed) {
+  // Between exact checks, no pair can have closed its gap by more than 4 v_max dt per step (both
+  // grains and the drift centre move), and no grain its gap to a wall by more than
+  // (v_max + wall surface speed) dt.
+  const double dt = settings_.dt;
+  double wall_speed = 0;
+  const double reach = 1e3;  // grains within a kilometre of a wall origin: a safe bound
+  for (const Wall& w : walls_) wall_speed = std::max(wall_speed, w.surface_speed_bound(reach));
+  pair_growth_ += 4.0 * max_speed * dt;
+  wall_growth_ += (max_speed + wall_speed) * dt;
+  if (pair_growth_ < pair_margin_ && wall_growth_ < wall_margin_) return false;
+  double pair_metric = 0, wall_metric = 0;
+  if (contacts_stale_exact(pair_metric, wall_metric)) return true;
+  pair_margin_ = settings_.skin - pair_metric, wall_margin_ = settings_.skin - wall_metric;
+  pair_growth_ = wall_growth_ = 0;
   return false;
+}
+
+bool World::contacts_stale_exact(double& pair_metric, double& wall_metric) const {
+  // Pairs: stale once two grains may have closed their gap by more than the skin (see
+  // NeighborList::stale). Walls: once a grain's gap key moved by more than the skin.
+  pair_metric = nlist_.closing_bound(particles_.state.x);
+  if (pair_metric > settings_.skin) return true;
+  const auto& x = particles_.state.x;
+  const std::int64_t n = static_cast<std::int64_t>(x.size());
+  wall_metric = 0;
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    const GapKeyFrame key(walls_[w]);
+    const auto& built = wall_list_.key_at_build[w];
+    double worst = 0;
+#pragma omp parallel for schedule(static) reduction(max : worst)
+    for (std::int64_t i = 0; i < n; ++i) worst = std::max(worst, (key(x[i]) - built[i]).squaredNorm());
+    wall_metric = std::max(wall_metric, std::sqrt(worst));
+  }
+  return wall_metric > settings_.skin;
 }
 
 void World::sort_particles_spatially(std::vector<std::int32_t>& old_of_new) {
@@ -153,6 +176,8 @@ void World::rebuild_contacts() {
     }
   }
   build_wall_candidates(old_of_new);
+  pair_margin_ = wall_margin_ = settings_.skin;
+  pair_growth_ = wall_growth_ = 0;
 }
 
 EnergyTotals World::energy() const {

@@ -79,7 +79,8 @@ class World {
  private:
   void choose_reference_height();
   void advance_walls();
-  bool contacts_stale() const;
+  bool contacts_stale(double max_speed);
+  bool contacts_stale_exact(double& pair_metric, double& wall_metric) const;
   void rebuild_contacts();
   void sort_particles_spatially(std::vector<std::int32_t>& old_of_new);
   void build_wall_candidates(const std::vector<std::int32_t>& old_of_new);
@@ -99,6 +100,11 @@ class World {
   std::vector<PairRecord> pair_record_;
   WallContactList wall_list_;
   std::int64_t sq_failures_ = 0;
+
+  // Staleness bookkeeping: exact checks are made only when the accumulated bound on how far
+  // grains (and walls) can have moved since the last exact check reaches the margin it left.
+  double pair_margin_ = 0.0, wall_margin_ = 0.0;
+  double pair_growth_ = 0.0, wall_growth_ = 0.0;
 
   double time_ = 0.0;
   std::int64_t steps_ = 0;

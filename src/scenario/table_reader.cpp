@@ -11,7 +11,7 @@ namespace drumroll {
 namespace {
 std::string format_number(double v) {
   std::ostringstream o;
-  o.precision(10);
+  o.precision(12);
   o << v;
   return o.str();
 }
@@ -60,6 +60,7 @@ std::string TableReader::location(const std::string& key) const {
 std::string TableReader::value_text(const std::string& key) const {
   const toml::node* n = table_->get(key);
   if (!n) return "";
+  if (n->is_floating_point()) return format_number(*n->value<double>());
   std::ostringstream o;
   n->visit([&o](auto&& v) { o << v; });
   return o.str();

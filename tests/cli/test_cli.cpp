@@ -1,0 +1,59 @@
+// The command line: `check` validates, `run` writes results, bad input exits non-zero with the
+// message on stderr.
+#include <catch2/catch.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace fs = std::filesystem;
+using Catch::Matchers::Contains;
+
+namespace {
+struct Outcome {
+  int code;
+  std::string output;
+};
+Outcome shell(const std::string& cmd) {
+  std::string out;
+  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
+  char buf[4096];
+  while (std::fgets(buf, sizeof buf, p)) out += buf;
+  const int status = pclose(p);
+  return {WEXITSTATUS(status), out};
+}
+std::string write(const std::string& name, const std::string& text) {
+  const fs::path p = fs::temp_directory_path() / name;
+  std::ofstream(p) << text;
+  return p.string();
+}
+}  // namespace
+
+TEST_CASE("drumroll check accepts the shipped scenarios", "[cli]") {
+  for (const auto& entry : fs::directory_iterator(fs::path(DRUMROLL_SOURCE_DIR) / "scenarios")) {
+    if (entry.path().extension() != ".toml") continue;
+    const Outcome o = shell(std::string(DRUMROLL_BINARY) + " check " + entry.path().string());
+    INFO(o.output);
+    CHECK(o.code == 0);
+  }
+}
+
+TEST_CASE("drumroll rejects bad input with exit code 2 and names the key", "[cli]") {
+  const std::string f = write("cli_bad.toml", "[contact]\nk_n = -1\n[[particle]]\nradius=1e-3\ndensity=1000\nposition=[0,0,0]\n");
+  const Outcome o = shell(std::string(DRUMROLL_BINARY) + " run " + f + " --quiet");
+  CHECK(o.code == 2);
+  CHECK_THAT(o.output, Contains("cli_bad.toml") && Contains("contact.k_n") && Contains("-1"));
+  const Outcome s = shell(std::string(DRUMROLL_BINARY) + " check " + f + " --set contact.k_n=600");
+  CHECK(s.code == 0);
+}
+
+TEST_CASE("drumroll run --set overrides keys and writes results", "[cli]") {
+  const std::string f = write("cli_ok.toml", "[simulation]\nt_end = 0.001\n[[particle]]\nradius=1e-3\ndensity=1000\nposition=[0,0.002,0]\n"
+                                             "[[wall]]\ntype=\"plane\"\nnormal=[0,1,0]\n");
+  const std::string out = (fs::temp_directory_path() / "cli_ok_out").string();
+  const Outcome o = shell(std::string(DRUMROLL_BINARY) + " run " + f + " --out " + out + " --set simulation.t_end=0.002 --threads 1");
+  INFO(o.output);
+  CHECK(o.code == 0);
+  CHECK(fs::exists(out + "/summary.json"));
+  CHECK_THAT(o.output, Contains(out));
+}

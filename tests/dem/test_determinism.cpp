@@ -1,0 +1,52 @@
+// One and two threads give bitwise identical trajectories: every force is summed per particle
+// in a fixed order and every total over fixed chunks.
+#include <catch2/catch.hpp>
+#include <omp.h>
+
+#include "support/fixtures.hpp"
+
+using namespace drumroll;
+
+TEST_CASE("results for 1 and 2 threads are bitwise identical", "[dem]") {
+  const char* toml = R"(
+[simulation]
+dt_fraction = 0.1
+[particles]
+count = 1500
+radius_min = 0.5e-3
+radius_max = 0.7e-3
+region_min = [-0.006, 0.0, -0.006]
+region_max = [0.006, 0.04, 0.006]
+settle_time = 0.0
+[[wall]]
+type = "plane"
+normal = [0, 1, 0]
+[[wall]]
+type = "cylinder"
+origin = [0, 0.02, 0]
+axis = [0, 1, 0]
+radius = 0.0075
+length = 0.06
+capped = false
+angular_velocity = [0, 30, 0]
+)";
+  auto trajectory = [&](int threads) {
+    omp_set_num_threads(threads);
+    Scene scene = test::scene_from(toml);
+    test::run_for(*scene.world, 0.05);
+    omp_set_num_threads(2);
+    return scene;
+  };
+  Scene a = trajectory(1), b = trajectory(2);
+  const auto& pa = a.world->particles();
+  const auto& pb = b.world->particles();
+  REQUIRE(pa.size() == pb.size());
+  std::size_t same = 0;
+  for (std::size_t i = 0; i < pa.size(); ++i)
+    same += pa.state.x[i] == pb.state.x[i] && pa.state.v[i] == pb.state.v[i] &&
+            pa.state.omega[i] == pb.state.omega[i] && pa.props.id[i] == pb.props.id[i];
+  CHECK(same == pa.size());
+  CHECK(a.world->walls()[1].force == b.world->walls()[1].force);
+  CHECK(a.world->walls()[1].torque == b.world->walls()[1].torque);
+  CHECK(a.world->energy().dissipated_total() == b.world->energy().dissipated_total());
+}

@@ -1,0 +1,70 @@
+// The cell-list Verlet list against brute force, statically and along a dynamic run (which
+// also checks that the list is rebuilt before any touching pair can be missed).
+#include <catch2/catch.hpp>
+#include <set>
+
+#include "dem/neighbor_list.hpp"
+#include "scenario/random.hpp"
+#include "support/fixtures.hpp"
+
+using namespace drumroll;
+using namespace drumroll::dem;
+
+TEST_CASE("the neighbour list finds exactly the pairs brute force finds", "[dem]") {
+  Random rng(5);
+  std::vector<Vec3> x;
+  std::vector<double> r;
+  for (int i = 0; i < 3000; ++i) {
+    x.emplace_back(rng.uniform(0, 0.02), rng.uniform(0, 0.02), rng.uniform(0, 0.01));
+    r.push_back(rng.uniform(0.2e-3, 1.0e-3));  // 1:5 polydisperse
+  }
+  const double skin = 0.1e-3;
+  NeighborList nl;
+  nl.build(x, r, skin);
+  std::set<std::pair<int, int>> listed, brute;
+  for (int i = 0; i < 3000; ++i)
+    for (int k = nl.start[i]; k < nl.start[i + 1]; ++k) listed.insert({i, nl.partner[k]});
+  for (int i = 0; i < 3000; ++i)
+    for (int j = i + 1; j < 3000; ++j)
+      if ((x[i] - x[j]).norm() < r[i] + r[j] + skin) brute.insert({i, j});
+  CHECK(listed == brute);
+  // The transposed index lists each entry once under its partner.
+  std::size_t incoming = 0;
+  for (int j = 0; j < 3000; ++j)
+    for (int q = nl.in_start[j]; q < nl.in_start[j + 1]; ++q) {
+      CHECK(nl.partner[nl.in_entry[q]] == j);
+      ++incoming;
+    }
+  CHECK(incoming == nl.entries());
+}
+
+TEST_CASE("no touching pair is ever missing from the list during a run", "[dem]") {
+  Scene scene = test::scene_from(R"(
+[simulation]
+dt_fraction = 0.1
+[particles]
+count = 600
+radius_min = 0.4e-3
+radius_max = 0.8e-3
+region_min = [-0.006, 0.0, -0.006]
+region_max = [0.006, 0.03, 0.006]
+settle_time = 0.0
+[[wall]]
+type = "plane"
+normal = [0, 1, 0]
+)");
+  World& w = *scene.world;
+  std::size_t checked = 0;
+  for (int k = 0; k < 30000; ++k) {
+    w.step();
+    if (k % 500 != 0) continue;
+    const auto& p = w.particles();
+    std::size_t touching = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (std::size_t j = i + 1; j < p.size(); ++j)
+        touching += (p.state.x[i] - p.state.x[j]).norm() < p.props.bound_radius[i] + p.props.bound_radius[j];
+    CHECK(w.pair_contacts() == touching);
+    checked += touching;
+  }
+  CHECK(checked > 1000);
+}

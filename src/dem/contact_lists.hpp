@@ -13,11 +13,13 @@ struct ContactHistory {
   double overlap = 0.0;    // overlap at the last force evaluation, 0 if apart [m]
 };
 
-// What a particle-particle entry contributed this step, read back by the per-particle gather.
-struct PairRecord {
-  Vec3 force = Vec3::Zero();  // on the lower-index particle i; the partner gets -force
-  Vec3 point = Vec3::Zero();  // contact point (torque arms are taken from here)
-  double e_normal = 0.0, e_tangential = 0.0, e_sliding = 0.0;  // losses this step [J]
+// What a particle-particle entry (i, j) contributed this step to its partner j, read back by the
+// per-particle gather (i adds its own share directly in the pair loop). One cache line.
+struct PartnerLoad {
+  Vec3 force = Vec3::Zero();   // on j [N]
+  Vec3 torque = Vec3::Zero();  // on j, about its centre [N m]
+  float e_normal = 0, e_tangential = 0, e_sliding = 0;  // j's half of the pair's losses [J]
+  float unused = 0;
 };
 
 struct WallCandidate {

@@ -53,6 +53,7 @@ double kick_drift(Particles& p, double dt) {
   for (std::size_t i = 0; i < n; ++i) {
     s.v[i] += h * pr.inv_mass[i] * s.f[i];
     s.x[i] += dt * s.v[i];
+    s.v_end[i] = s.v[i] + h * pr.inv_mass[i] * s.f[i];
     vmax2 = std::max(vmax2, s.v[i].squaredNorm());
     if (isotropic(pr, i)) {
       s.omega[i] += h * pr.inv_inertia[i].x() * s.torque[i];
@@ -64,11 +65,13 @@ double kick_drift(Particles& p, double dt) {
       dq.w() = -w.dot(q0.vec());
       dq.vec() = q0.w() * w + w.cross(q0.vec());
       s.q[i] = Quat(q0.w() + dq.w(), q0.x() + dq.x(), q0.y() + dq.y(), q0.z() + dq.z()).normalized();
+      s.omega_end[i] = s.omega[i] + h * pr.inv_inertia[i].x() * s.torque[i];
     } else {
       Vec3 L = pr.inertia[i].cwiseProduct(s.q[i].conjugate() * s.omega[i]) +
                h * (s.q[i].conjugate() * s.torque[i]);
       free_rotation(s.q[i], L, pr.inertia[i], dt);
       s.omega[i] = s.q[i] * L.cwiseQuotient(pr.inertia[i]);
+      s.omega_end[i] = s.omega[i] + h * angular_acceleration(pr, s, i);
     }
   }
   return std::sqrt(vmax2);

@@ -1,53 +1,63 @@
-// Particle-particle contacts: one pass over the neighbour-list entries writes each pair's force,
-// contact point and losses into its record; the per-particle gather then sums them in a fixed
-// order. No entry is written by two threads, so results do not depend on the thread count.
+// Particle-particle contacts, one pass over the neighbour-list entries, parallel over the lower
+// index i. Grain i's share (force, torque, half the losses) is summed in registers and written to
+// i directly; the partner's share goes into the entry's PartnerLoad, which the per-particle
+// gather adds afterwards in a fixed order. No location is written by two threads, so results do
+// not depend on the thread count.
 #include "dem/contact_force.hpp"
-#include "dem/integrator.hpp"
 #include "dem/sphere_geometry.hpp"
 #include "dem/world.hpp"
 
 namespace drumroll::dem {
 
 void World::compute_pair_contacts(double dt_history) {
-  const ParticleState& s = particles_.state;
+  ParticleState& s = particles_.state;
   const ParticleProperties& pr = particles_.props;
+  auto& diss = particles_.energy.dissipated;
   const std::int64_t n = static_cast<std::int64_t>(particles_.size());
   const ContactLaw& law = pp_law_;
-  const double h = 0.5 * dt_history;  // f and torque still hold the forces of t(n) here
+  const Vec3 gravity = settings_.gravity;
 
 #pragma omp parallel for schedule(dynamic, 256)
   for (std::int64_t i = 0; i < n; ++i) {
     const Vec3 xi = s.x[i], vi = s.v[i], wi = s.omega[i];
-    const Vec3 vi_end = vi + h * pr.inv_mass[i] * s.f[i];
-    const Vec3 wi_end = wi + h * angular_acceleration(pr, s, i);
-    const double ri = pr.bound_radius[i];
+    const Vec3 vi_end = s.v_end[i], wi_end = s.omega_end[i];
+    const double ri = pr.bound_radius[i], inv_mi = pr.inv_mass[i];
+    Vec3 f = pr.mass[i] * gravity, torque = Vec3::Zero();
+    double en = 0, et = 0, es = 0;
     for (std::int32_t k = nlist_.start[i]; k < nlist_.start[i + 1]; ++k) {
       const std::int32_t j = nlist_.partner[k];
       ContactHistory& hist = pair_history_[k];
-      PairRecord& rec = pair_record_[k];
+      PartnerLoad& load = partner_load_[k];
       ContactGeometry g;
-      const bool touching = sphere_sphere(xi, ri, s.x[j], pr.bound_radius[j], g);
-      if (!touching) {
+      if (!sphere_sphere(xi, ri, s.x[j], pr.bound_radius[j], g)) {
         // A contact that has just opened releases its tangential spring: that energy is lost.
-        rec = PairRecord{};
-        rec.e_sliding = tangential_elastic_energy(law, hist.xi);
+        const double released = hist.xi.squaredNorm() > 0 ? tangential_elastic_energy(law, hist.xi) : 0.0;
+        load = PartnerLoad{};
+        load.e_sliding = static_cast<float>(0.5 * released);
+        es += 0.5 * released;
         hist = ContactHistory{};
         continue;
       }
       const Vec3 arm_i = g.point - xi, arm_j = g.point - s.x[j];
       const Vec3 v_half = vi + wi.cross(arm_i) - s.v[j] - s.omega[j].cross(arm_j);
-      const Vec3 vj_end = s.v[j] + h * pr.inv_mass[j] * s.f[j];
-      const Vec3 wj_end = s.omega[j] + h * angular_acceleration(pr, s, j);
-      const Vec3 v_end = vi_end + wi_end.cross(arm_i) - vj_end - wj_end.cross(arm_j);
-      const double m_eff = 1.0 / (pr.inv_mass[i] + pr.inv_mass[j]);
+      const Vec3 v_end = vi_end + wi_end.cross(arm_i) - s.v_end[j] - s.omega_end[j].cross(arm_j);
+      const double m_eff = 1.0 / (inv_mi + pr.inv_mass[j]);
       const ContactResult c = contact_force(law, g, v_half, v_end, m_eff, dt_history, hist.xi);
       hist.overlap = g.overlap;
-      rec.force = c.force;
-      rec.point = g.point;
-      rec.e_normal = c.e_normal;
-      rec.e_tangential = c.e_tangential;
-      rec.e_sliding = c.e_sliding;
+      f += c.force;
+      torque += arm_i.cross(c.force);
+      en += 0.5 * c.e_normal, et += 0.5 * c.e_tangential, es += 0.5 * c.e_sliding;
+      load.force = -c.force;
+      load.torque = arm_j.cross(load.force);
+      load.e_normal = static_cast<float>(0.5 * c.e_normal);
+      load.e_tangential = static_cast<float>(0.5 * c.e_tangential);
+      load.e_sliding = static_cast<float>(0.5 * c.e_sliding);
     }
+    s.f[i] = f;
+    s.torque[i] = torque;
+    diss[kNormalDashpotPP][i] += en;
+    diss[kTangentialDashpotPP][i] += et;
+    diss[kSlidingPP][i] += es;
   }
 }
 

@@ -19,6 +19,7 @@ void permute_vector(std::vector<T>& v, const std::vector<std::int32_t>& new_to_o
 void Particles::reserve(std::size_t n) {
   auto r = [n](auto& v) { v.reserve(n); };
   r(state.x), r(state.v), r(state.omega), r(state.q), r(state.f), r(state.torque);
+  r(state.v_end), r(state.omega_end);
   r(props.mass), r(props.inv_mass), r(props.inertia), r(props.inv_inertia);
   r(props.bound_radius), r(props.shape), r(props.half_axes), r(props.blockiness), r(props.id);
   for (auto& d : energy.dissipated) r(d);
@@ -36,6 +37,8 @@ void Particles::push_common(double mass, const Vec3& inertia, double bound_radiu
   state.q.push_back(q.normalized());
   state.f.push_back(Vec3::Zero());
   state.torque.push_back(Vec3::Zero());
+  state.v_end.push_back(v);
+  state.omega_end.push_back(omega);
   props.mass.push_back(mass);
   props.inv_mass.push_back(1.0 / mass);
   props.inertia.push_back(inertia);
@@ -67,6 +70,7 @@ void Particles::add_superquadric(const SuperquadricSpec& s) {
 void Particles::permute(const std::vector<std::int32_t>& p) {
   permute_vector(state.x, p), permute_vector(state.v, p), permute_vector(state.omega, p);
   permute_vector(state.q, p), permute_vector(state.f, p), permute_vector(state.torque, p);
+  permute_vector(state.v_end, p), permute_vector(state.omega_end, p);
   permute_vector(props.mass, p), permute_vector(props.inv_mass, p);
   permute_vector(props.inertia, p), permute_vector(props.inv_inertia, p);
   permute_vector(props.bound_radius, p), permute_vector(props.shape, p);
@@ -74,6 +78,14 @@ void Particles::permute(const std::vector<std::int32_t>& p) {
   permute_vector(props.id, p);
   for (auto& d : energy.dissipated) permute_vector(d, p);
   permute_vector(energy.wall_work, p);
+}
+
+void Particles::append(const Particles& o) {
+  for (std::size_t i = 0; i < o.size(); ++i) {
+    push_common(o.props.mass[i], o.props.inertia[i], o.props.bound_radius[i], o.props.shape[i],
+                o.props.half_axes[i], o.props.blockiness[i], o.state.x[i], o.state.v[i],
+                o.state.omega[i], o.state.q[i]);
+  }
 }
 
 bool Particles::all_spheres() const {

@@ -18,6 +18,8 @@ struct ParticleState {
   std::vector<Quat> q;       // orientation, body -> world
   std::vector<Vec3> f;       // total force of the current step [N]
   std::vector<Vec3> torque;  // total torque about the centre of mass, world frame [N m]
+  // Velocities predicted at the end of the step, v(n+1/2) + dt/2 a(n), for the dashpots.
+  std::vector<Vec3> v_end, omega_end;
 };
 
 struct ParticleProperties {
@@ -74,6 +76,8 @@ class Particles {
   void add_sphere(const SphereSpec& s);
   void add_superquadric(const SuperquadricSpec& s);
   void reserve(std::size_t n);
+  // Appends all grains of `other` (their ids continue this set's numbering; ledger zeroed).
+  void append(const Particles& other);
 
   // Reorders every per-particle array: new slot i takes old slot new_to_old[i].
   void permute(const std::vector<std::int32_t>& new_to_old);

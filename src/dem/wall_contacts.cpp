@@ -114,9 +114,7 @@ void World::wall_contacts_of(std::size_t i, double dt_history, Vec3& f, Vec3& to
   const double m = pr.mass[i];
   const std::int32_t end = wall_list_.start[i + 1];
 
-  const double half = 0.5 * dt_history;  // s.f[i] still holds the force of t(n) here
-  const Vec3 v_end = s.v[i] + half * pr.inv_mass[i] * s.f[i];
-  const Vec3 w_end = s.omega[i] + half * angular_acceleration(pr, s, i);
+  const Vec3 v_end = s.v_end[i], w_end = s.omega_end[i];
   auto apply = [&](const Wall& w, std::size_t widx, const ContactGeometry& g, ContactHistory& h) {
     const Vec3 arm = g.point - x;
     const Vec3 vwall = w.velocity_at(g.point);
@@ -172,13 +170,11 @@ void World::wall_contacts_of(std::size_t i, double dt_history, Vec3& f, Vec3& to
 
 void World::gather_forces_and_wall_contacts(double dt_history) {
   ParticleState& s = particles_.state;
-  const ParticleProperties& pr = particles_.props;
   auto& diss = particles_.energy.dissipated;
   const std::size_t n = particles_.size();
   const std::size_t nw = walls_.size();
   const std::size_t chunks = (n + kChunk - 1) / kChunk;
   std::vector<Vec3> chunk_force(chunks * nw, Vec3::Zero()), chunk_torque(chunks * nw, Vec3::Zero());
-  const Vec3 gravity = settings_.gravity;
 
 #pragma omp parallel
   {
@@ -189,25 +185,19 @@ void World::gather_forces_and_wall_contacts(double dt_history) {
       std::fill(wt.begin(), wt.end(), Vec3::Zero());
       const std::size_t end = std::min(n, (c + 1) * kChunk);
       for (std::size_t i = c * kChunk; i < end; ++i) {
-        Vec3 f = pr.mass[i] * gravity, torque = Vec3::Zero();
-        double en = 0, et = 0, es = 0;
-        const Vec3 xi = s.x[i];
-        for (std::int32_t k = nlist_.start[i]; k < nlist_.start[i + 1]; ++k) {
-          const PairRecord& rec = pair_record_[k];
-          f += rec.force;
-          torque += (rec.point - xi).cross(rec.force);
-          en += rec.e_normal, et += rec.e_tangential, es += rec.e_sliding;
-        }
+        // The grain's own pair share is already in s.f / s.torque (pair loop); add the shares
+        // it received as a partner, in entry order.
+        double fx = 0, fy = 0, fz = 0, tx = 0, ty = 0, tz = 0, en = 0, et = 0, es = 0;
         for (std::int32_t q = nlist_.in_start[i]; q < nlist_.in_start[i + 1]; ++q) {
-          const PairRecord& rec = pair_record_[nlist_.in_entry[q]];
-          f -= rec.force;
-          torque -= (rec.point - xi).cross(rec.force);
-          en += rec.e_normal, et += rec.e_tangential, es += rec.e_sliding;
+          const PartnerLoad& l = partner_load_[nlist_.in_entry[q]];
+          fx += l.force.x(), fy += l.force.y(), fz += l.force.z();
+          tx += l.torque.x(), ty += l.torque.y(), tz += l.torque.z();
+          en += l.e_normal, et += l.e_tangential, es += l.e_sliding;
         }
-        // Each pair's loss is shared equally by its two grains.
-        diss[kNormalDashpotPP][i] += 0.5 * en;
-        diss[kTangentialDashpotPP][i] += 0.5 * et;
-        diss[kSlidingPP][i] += 0.5 * es;
+        Vec3 f = s.f[i] + Vec3(fx, fy, fz), torque = s.torque[i] + Vec3(tx, ty, tz);
+        diss[kNormalDashpotPP][i] += en;
+        diss[kTangentialDashpotPP][i] += et;
+        diss[kSlidingPP][i] += es;
         if (wall_list_.start[i] != wall_list_.start[i + 1])
           wall_contacts_of(i, dt_history, f, torque, wf, wt);
         s.f[i] = f;

@@ -52,6 +52,9 @@ void World::initialize() {
 void World::restart_clock_and_ledger() {
   time_ = 0.0;
   steps_ = 0;
+  const std::int64_t rebuilds = profile_.rebuilds;
+  profile_ = Profile{};
+  profile_.rebuilds = rebuilds;  // keeps the spatial-sort cadence
   for (auto& d : particles_.energy.dissipated) std::fill(d.begin(), d.end(), 0.0);
   std::fill(particles_.energy.wall_work.begin(), particles_.energy.wall_work.end(), 0.0);
   choose_reference_height();
@@ -162,7 +165,7 @@ void World::rebuild_contacts() {
   const std::vector<ContactHistory> old_history = std::move(pair_history_);
   nlist_.build(particles_.state.x, particles_.props.bound_radius, settings_.skin);
   pair_history_.assign(nlist_.entries(), ContactHistory{});
-  pair_record_.assign(nlist_.entries(), PairRecord{});
+  partner_load_.assign(nlist_.entries(), PartnerLoad{});
   if (!old_history.empty()) {
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {

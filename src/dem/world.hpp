@@ -97,7 +97,7 @@ class World {
 
   NeighborList nlist_;
   std::vector<ContactHistory> pair_history_;
-  std::vector<PairRecord> pair_record_;
+  std::vector<PartnerLoad> partner_load_;
   WallContactList wall_list_;
   std::int64_t sq_failures_ = 0;
 

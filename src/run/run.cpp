@@ -175,6 +175,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
   Progress progress(s.output.progress_every, options.quiet);
   const double loop_start = omp_get_wtime();
   std::optional<std::string> trouble = sample();
+  if (snapshot_every > 0) out.write_snapshot(world.time(), world.particles(), rates.fields(world.particles(), world.time()));
   try {
     for (std::int64_t n = 0; n < total_steps && !trouble; ++n) {
       if (motion) {

@@ -33,14 +33,15 @@ std::string vec_text(const Vec3& v) {
   return o.str();
 }
 
-// Every grain must start inside its walls and clear of them.
+// Every grain must start inside its walls and clear of them; grains of a settled bed may keep
+// the small overlaps of their resting contacts (`tolerance`, a fraction of the radius).
 void check_inside(const Scenario& s, const dem::Particles& p, const std::vector<dem::Wall>& walls,
-                  const std::string& what) {
+                  const std::string& what, double tolerance = 0.0) {
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double r = p.props.bound_radius[i];
     for (const dem::Wall& w : walls) {
       const double c = dem::wall_clearance(w, p.state.x[i], 2 * r);
-      if (c >= r) continue;
+      if (c >= r * (1.0 - tolerance)) continue;
       std::ostringstream o;
       o << s.file << ": " << what << " " << p.props.id[i] << " at " << vec_text(p.state.x[i]) << " m "
         << (c < 0 ? "is outside" : "overlaps") << " wall '" << w.name << "' (clearance " << c
@@ -64,28 +65,6 @@ void add_explicit(const Scenario& s, dem::Particles& p) {
       sq.orientation = d.orientation;
       p.add_superquadric(sq);
     }
-  }
-}
-
-void append(dem::Particles& to, const dem::Particles& from) {
-  for (std::size_t i = 0; i < from.size(); ++i) {
-    to.state.x.push_back(from.state.x[i]);
-    to.state.v.push_back(from.state.v[i]);
-    to.state.omega.push_back(from.state.omega[i]);
-    to.state.q.push_back(from.state.q[i]);
-    to.state.f.push_back(Vec3::Zero());
-    to.state.torque.push_back(Vec3::Zero());
-    to.props.mass.push_back(from.props.mass[i]);
-    to.props.inv_mass.push_back(from.props.inv_mass[i]);
-    to.props.inertia.push_back(from.props.inertia[i]);
-    to.props.inv_inertia.push_back(from.props.inv_inertia[i]);
-    to.props.bound_radius.push_back(from.props.bound_radius[i]);
-    to.props.shape.push_back(from.props.shape[i]);
-    to.props.half_axes.push_back(from.props.half_axes[i]);
-    to.props.blockiness.push_back(from.props.blockiness[i]);
-    to.props.id.push_back(static_cast<std::int64_t>(to.props.id.size()));
-    for (auto& d : to.energy.dissipated) d.push_back(0.0);
-    to.energy.wall_work.push_back(0.0);
   }
 }
 
@@ -147,7 +126,7 @@ Scene build_scene(const Scenario& s, const std::optional<dem::WallPose>& contain
       // Beds are stored in the frame of the scenario's [container], if it has one.
       const dem::WallPose frame = scene.container_wall >= 0 ? container->pose : dem::WallPose{};
       bed = io::read_settled_bed(s.population.from, frame);
-      check_inside(s, bed, walls, "settled grain (from " + s.population.from + ")");
+      check_inside(s, bed, walls, "settled grain (from " + s.population.from + ")", 0.05);
       log << "loaded " << bed.size() << " settled grains from " << s.population.from << "\n";
     } else {
       PopulationInfo info;
@@ -159,7 +138,7 @@ Scene build_scene(const Scenario& s, const std::optional<dem::WallPose>& contain
       if (info.container_volume > 0) log << ", bed ~" << 100 * info.bed_fill() << " % of the container at packing " << info.packing_fraction;
       log << ")\n";
     }
-    append(particles, bed);
+    particles.append(bed);
   }
 
   scene.limits = dem::step_limits(particles, s.particle_law, s.wall_law);

@@ -11,6 +11,7 @@ ContainerLog::ContainerLog(io::AppendableTable* table, const StopDef& stop, doub
 
 void ContainerLog::record(double t, const ContainerSample& c) {
   last_ = c;
+  last_t_ = t;
   if (table_) table_->append({t, c.x, c.y, c.angle, c.vx, c.vy, c.omega});
   if (t >= next_csv_ - 0.5 * dt_) {
     csv_.push_back({t, c.vx, c.vy, c.omega});
@@ -37,8 +38,11 @@ void ContainerLog::write_kinematics_csv(const std::string& path) const {
   std::ofstream o(path);
   o << "t,vx,vy,omega\n";
   char line[160];
-  for (const auto& r : csv_) {
-    std::snprintf(line, sizeof line, "%.6f,%.9g,%.9g,%.9g\n", r[0], r[1], r[2], r[3]);
+  auto rows = csv_;
+  // The trace always reaches the end of the run, so it can replay all of it.
+  if (rows.empty() || last_t_ > rows.back()[0] + 1e-9) rows.push_back({last_t_, last_.vx, last_.vy, last_.omega});
+  for (const auto& r : rows) {
+    std::snprintf(line, sizeof line, "%.9f,%.9g,%.9g,%.9g\n", r[0], r[1], r[2], r[3]);
     o << line;
   }
 }

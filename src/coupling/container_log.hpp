@@ -35,6 +35,7 @@ class ContainerLog {
   double next_csv_ = 0.0;
   std::optional<double> below_since_, stop_time_, stop_x_, foot_time_;
   ContainerSample last_;
+  double last_t_ = 0;
   double max_speed_ = 0;
 };
 

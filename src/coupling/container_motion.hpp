@@ -29,6 +29,8 @@ class ContainerMotion {
   virtual std::string mode() const = 0;
   virtual double mass() const = 0;     // [kg], the container alone
   virtual double inertia() const = 0;  // about its axis [kg m^2]
+  // Non-empty once the run cannot go on (the container left the floor, the trace ended).
+  virtual std::string end_reason() const { return {}; }
 };
 
 }  // namespace drumroll::coupling

@@ -27,18 +27,19 @@ struct MeshHit {
 void select_mesh_contacts(const TriangleMesh& mesh, const WallCandidate* cand, MeshHit* hits,
                           int count, const ContactHistory* history);
 
-template <class Apply, class Release>
-void mesh_contacts_of_sphere(const Wall& w, const Vec3& x, double r, const WallCandidate* cand,
-                             ContactHistory* history, int count, Apply&& apply, Release&& release) {
+// `touches(a, b, c, g, where)` tests the grain against one triangle in the wall frame; `r` is the
+// grain's bounding radius (the reach for handing springs over).
+template <class Touches, class Apply, class Release>
+void mesh_contacts(const Wall& w, double r, const WallCandidate* cand, ContactHistory* history, int count,
+                   Touches&& touches, Apply&& apply, Release&& release) {
   const TriangleMesh& mesh = *w.mesh;
   thread_local std::vector<MeshHit> hits;
   hits.assign(count, MeshHit{});
-  const Vec3 xl = w.to_local(x);
   for (int q = 0; q < count; ++q) {
     const std::int32_t t = cand[q].feature;
     ClosestPoint cp;
     MeshHit& h = hits[q];
-    h.touching = sphere_triangle(xl, r, mesh.vertex(t, 0), mesh.vertex(t, 1), mesh.vertex(t, 2), h.g, cp);
+    h.touching = touches(mesh.vertex(t, 0), mesh.vertex(t, 1), mesh.vertex(t, 2), h.g, cp);
     h.closest = cp.point;
     h.region = cp.region;
     h.feature = cp.region == TriangleRegion::Face   ? t

@@ -5,6 +5,7 @@
 // not depend on the thread count.
 #include "dem/contact_force.hpp"
 #include "dem/sphere_geometry.hpp"
+#include "dem/superquadric_contact.hpp"
 #include "dem/world.hpp"
 
 namespace drumroll::dem {
@@ -16,9 +17,12 @@ void World::compute_pair_contacts(double dt_history) {
   const std::int64_t n = static_cast<std::int64_t>(particles_.size());
   const ContactLaw& law = pp_law_;
   const Vec3 gravity = settings_.gravity;
+  std::int64_t failures = 0;
 
-#pragma omp parallel for schedule(dynamic, 256)
+#pragma omp parallel for schedule(dynamic, 256) reduction(+ : failures)
   for (std::int64_t i = 0; i < n; ++i) {
+    const bool sphere_i = pr.shape[i] == ShapeKind::Sphere;
+    const SqBody body_i = has_superquadrics_ ? superquadric_body(particles_, i) : SqBody{};
     const Vec3 xi = s.x[i], vi = s.v[i], wi = s.omega[i];
     const Vec3 vi_end = s.v_end[i], wi_end = s.omega_end[i];
     const double ri = pr.bound_radius[i], inv_mi = pr.inv_mass[i];
@@ -29,7 +33,15 @@ void World::compute_pair_contacts(double dt_history) {
       ContactHistory& hist = pair_history_[k];
       PartnerLoad& load = partner_load_[k];
       ContactGeometry g;
-      if (!sphere_sphere(xi, ri, s.x[j], pr.bound_radius[j], g)) {
+      bool touching;
+      if (sphere_i && pr.shape[j] == ShapeKind::Sphere) {
+        touching = sphere_sphere(xi, ri, s.x[j], pr.bound_radius[j], g);
+      } else {
+        const SqResult res = superquadric_pair(body_i, superquadric_body(particles_, j), pair_warm_[k], g);
+        failures += (res == SqResult::Failed);
+        touching = res == SqResult::Touching;
+      }
+      if (!touching) {
         // A contact that has just opened releases its tangential spring: that energy is lost.
         const double released = hist.xi.squaredNorm() > 0 ? tangential_elastic_energy(law, hist.xi) : 0.0;
         load = PartnerLoad{};
@@ -59,6 +71,7 @@ void World::compute_pair_contacts(double dt_history) {
     diss[kTangentialDashpotPP][i] += et;
     diss[kSlidingPP][i] += es;
   }
+  sq_failures_ += failures;
 }
 
 }  // namespace drumroll::dem

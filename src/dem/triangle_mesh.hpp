@@ -13,7 +13,7 @@ namespace drumroll::dem {
 enum class TriangleRegion : std::uint8_t { Face, Edge, Vertex };
 
 struct ClosestPoint {
-  Vec3 point;
+  Vec3 point = Vec3::Zero();
   TriangleRegion region = TriangleRegion::Face;
   int local_index = 0;  // edge k = (v_k, v_{k+1}) or vertex k of the triangle
 };

@@ -11,6 +11,7 @@
 #include "dem/integrator.hpp"
 #include "dem/mesh_contacts.hpp"
 #include "dem/sphere_geometry.hpp"
+#include "dem/superquadric_contact.hpp"
 #include "dem/world.hpp"
 
 namespace drumroll::dem {
@@ -136,15 +137,35 @@ void World::wall_contacts_of(std::size_t i, double dt_history, Vec3& f, Vec3& to
     h = ContactHistory{};
   };
 
+  const bool sq = pr.shape[i] != ShapeKind::Sphere;
+  const SqBody body = sq ? superquadric_body(particles_, i) : SqBody{};
+  auto sq_touching = [&](SqResult res) {
+    if (res == SqResult::Failed) ++sq_failures_;
+    return res == SqResult::Touching;
+  };
+
   for (std::int32_t k = wall_list_.start[i]; k < end;) {
     const std::int32_t widx = wall_list_.candidate[k].wall;
     const Wall& w = walls_[widx];
     if (w.kind == WallKind::Mesh) {
       std::int32_t k_end = k;
       while (k_end < end && wall_list_.candidate[k_end].wall == widx) ++k_end;
-      mesh_contacts_of_sphere(w, x, r, &wall_list_.candidate[k], &wall_list_.history[k], k_end - k,
-                              [&](const ContactGeometry& g, ContactHistory& h) { apply(w, widx, g, h); },
-                              release);
+      auto on_contact = [&](const ContactGeometry& g, ContactHistory& h) { apply(w, widx, g, h); };
+      if (!sq) {
+        const Vec3 xl = w.to_local(x);
+        mesh_contacts(w, r, &wall_list_.candidate[k], &wall_list_.history[k], k_end - k,
+                      [&](const Vec3& a, const Vec3& b, const Vec3& c, ContactGeometry& g, ClosestPoint& cp) {
+                        return sphere_triangle(xl, r, a, b, c, g, cp);
+                      }, on_contact, release);
+      } else {
+        SqBody local = body;  // the grain in the mesh's frame
+        local.centre = w.to_local(x);
+        local.rotation = w.pose.orientation.conjugate().toRotationMatrix() * body.rotation;
+        mesh_contacts(w, r, &wall_list_.candidate[k], &wall_list_.history[k], k_end - k,
+                      [&](const Vec3& a, const Vec3& b, const Vec3& c, ContactGeometry& g, ClosestPoint& cp) {
+                        return sq_touching(superquadric_triangle(local, a, b, c, g, cp));
+                      }, on_contact, release);
+      }
       k = k_end;
       continue;
     }
@@ -152,15 +173,19 @@ void World::wall_contacts_of(std::size_t i, double dt_history, Vec3& f, Vec3& to
     ContactGeometry g;
     bool touching = false;
     if (w.kind == WallKind::Plane) {
-      touching = sphere_plane(x, r, w.pose.origin, w.direction_to_world(w.plane.normal), g);
+      const Vec3 n = w.direction_to_world(w.plane.normal);
+      touching = sq ? sq_touching(superquadric_plane(body, w.pose.origin, n, g)) : sphere_plane(x, r, w.pose.origin, n, g);
     } else {
       const Vec3 axis = w.direction_to_world(Vec3::UnitZ());
-      const double hl = 0.5 * w.cylinder.length;
+      const double hl = 0.5 * w.cylinder.length, R = w.cylinder.radius;
       const int feature = wall_list_.candidate[k].feature;
-      touching = (feature == kCylinderSide)
-                     ? sphere_cylinder_side(x, r, w.pose.origin, axis, w.cylinder.radius, hl, g)
-                     : sphere_cylinder_cap(x, r, w.pose.origin, axis, w.cylinder.radius, hl,
-                                           feature == kCylinderCapLow ? -1 : 1, g);
+      const int side = feature == kCylinderCapLow ? -1 : 1;
+      if (feature == kCylinderSide)
+        touching = sq ? sq_touching(superquadric_cylinder_side(body, w.pose.origin, axis, R, hl, g))
+                      : sphere_cylinder_side(x, r, w.pose.origin, axis, R, hl, g);
+      else
+        touching = sq ? sq_touching(superquadric_cylinder_cap(body, w.pose.origin, axis, R, hl, side, g))
+                      : sphere_cylinder_cap(x, r, w.pose.origin, axis, R, hl, side, g);
     }
     if (touching) apply(w, widx, g, h);
     else if (h.overlap > 0 || h.xi.squaredNorm() > 0) release(h);

@@ -17,6 +17,7 @@ World::World(Particles particles, std::vector<Wall> walls, const ContactLaw& par
   if (!(settings_.dt > 0)) throw std::invalid_argument("time step must be positive");
   finalize(pp_law_);
   finalize(pw_law_);
+  has_superquadrics_ = !particles_.all_spheres();
   if (settings_.skin <= 0) {
     // Default skin: a fifth of the largest grain's bounding diameter.
     settings_.skin = 0.4 * std::max(particles_.max_bound_radius(), 1e-6);
@@ -47,6 +48,15 @@ void World::initialize() {
   compute_forces(0.0);
   initial_energy_ = energy().mechanical();
   initialized_ = true;
+}
+
+Particles World::take_particles() {
+  Particles out = std::move(particles_);
+  particles_ = Particles{};
+  rebuild_contacts();
+  compute_forces(0.0);
+  initial_energy_ = energy().mechanical();
+  return out;
 }
 
 void World::restart_clock_and_ledger() {
@@ -163,18 +173,32 @@ void World::rebuild_contacts() {
   // Pair list, carrying each live contact's history over to its new entry.
   const NeighborList old = nlist_;
   const std::vector<ContactHistory> old_history = std::move(pair_history_);
+  const std::vector<SuperquadricWarmStart> old_warm = std::move(pair_warm_);
   nlist_.build(particles_.state.x, particles_.props.bound_radius, settings_.skin);
   pair_history_.assign(nlist_.entries(), ContactHistory{});
   partner_load_.assign(nlist_.entries(), PartnerLoad{});
+  if (has_superquadrics_) pair_warm_.assign(nlist_.entries(), SuperquadricWarmStart{});
   if (!old_history.empty()) {
+    const auto& x = particles_.state.x;
+    const auto& q = particles_.state.q;
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       for (std::int32_t k = nlist_.start[i]; k < nlist_.start[i + 1]; ++k) {
-        const std::int32_t a = old_of_new[i], b = old_of_new[nlist_.partner[k]];
+        const std::int32_t j = nlist_.partner[k];
+        const std::int32_t a = old_of_new[i], b = old_of_new[j];
         const std::int64_t ko = (a < b) ? old.find(a, b) : old.find(b, a);
         if (ko < 0) continue;
         pair_history_[k] = old_history[ko];
         if (a > b) pair_history_[k].xi = -pair_history_[k].xi;  // seen from the other grain
+        if (!has_superquadrics_ || old_warm.empty()) continue;
+        SuperquadricWarmStart w = old_warm[ko];
+        if (a > b && w.valid) {
+          // The midway point was kept in the other grain's frame (now j): move it into i's.
+          const Vec3 X = x[j] + q[j] * w.midway_body;
+          w.midway_body = q[i].conjugate() * (X - x[i]);
+          w.lambda = 1.0 / w.lambda;
+        }
+        pair_warm_[k] = w;
       }
     }
   }

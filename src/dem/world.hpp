@@ -1,6 +1,7 @@
 #pragma once
 // The DEM world: grains, walls, contact laws and the per-contact state, advanced by a
 // velocity-Verlet step (step() below lists the phases in order).
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <stdexcept>
@@ -12,6 +13,7 @@
 #include "dem/neighbor_list.hpp"
 #include "dem/particles.hpp"
 #include "dem/profile.hpp"
+#include "dem/superquadric_contact.hpp"
 #include "dem/wall.hpp"
 
 namespace drumroll::dem {
@@ -37,6 +39,9 @@ class World {
   // Computes the forces of the initial state and records E_0. Call once before step().
   void initialize();
   void step();
+
+  // Removes every grain (the frozen-fill check hands them to the rigid body).
+  Particles take_particles();
 
   // Starts the clock and the ledger again from the current state (after settling); the potential
   // reference is chosen again unless it was set explicitly.
@@ -68,7 +73,8 @@ class World {
   std::size_t wall_contacts() const;
   // Largest overlap over all contacts divided by the smaller grain's bounding radius.
   double max_overlap_ratio() const;
-  std::int64_t contact_failures() const { return sq_failures_; }
+  // Super-quadric contact solves that failed (reported, never returned as NaN).
+  std::int64_t contact_failures() const { return sq_failures_.load(); }
 
   const Profile& profile() const { return profile_; }
   Profile& profile() { return profile_; }  // drivers time their own phases into it
@@ -99,7 +105,9 @@ class World {
   std::vector<ContactHistory> pair_history_;
   std::vector<PartnerLoad> partner_load_;
   WallContactList wall_list_;
-  std::int64_t sq_failures_ = 0;
+  std::vector<SuperquadricWarmStart> pair_warm_;  // aligned with the list; empty without SQs
+  bool has_superquadrics_ = false;
+  std::atomic<std::int64_t> sq_failures_{0};
 
   // Staleness bookkeeping: exact checks are made only when the accumulated bound on how far
   // grains (and walls) can have moved since the last exact check reaches the margin it left.

@@ -201,6 +201,13 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
                          " at t = " + std::to_string(world.time()) + " s";
         break;
       }
+      if (motion) {
+        if (std::string why = motion->end_reason(); !why.empty()) {
+          result.status = RunStatus::Stopped;
+          result.message = why;
+          break;
+        }
+      }
       if (container_log && container_log->stopped() && s.stop.end_run) {
         result.status = RunStatus::Stopped;
         result.message = "the container stopped";

@@ -165,6 +165,7 @@ Scene build_scene(const Scenario& s, const std::optional<dem::WallPose>& contain
   ws.sort_every = s.simulation.sort_every;
   scene.world = std::make_unique<dem::World>(std::move(particles), std::move(walls), s.particle_law, s.wall_law, ws);
   dem::World& world = *scene.world;
+  if (s.container.present) world.set_reference_height(0.0);  // potential energy from the floor
   world.initialize();
 
   if (needs_settling) {

@@ -1,5 +1,6 @@
 #include "scenario/scenario.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -177,11 +178,15 @@ void read_rigid(TableReader& root, Scenario& s, const std::string& file) {
     c.present = true;
     c.inner_radius = t.number("inner_radius", dim::kLength, c.inner_radius, Bounds::positive());
     c.inner_length = t.number("inner_length", dim::kLength, c.inner_length, Bounds::positive());
-    c.outer_radius = t.number("outer_radius", dim::kLength, c.outer_radius, Bounds::positive());
+    c.wall_thickness = t.optional_number("wall_thickness", dim::kLength, Bounds::positive());
+    // With a wall thickness the outer radius follows from it unless it is given too.
+    const double outer_default = c.wall_thickness ? c.inner_radius + *c.wall_thickness : c.outer_radius;
+    c.outer_radius = t.number("outer_radius", dim::kLength, outer_default, Bounds::positive());
     if (c.outer_radius < c.inner_radius) t.fail("outer_radius", "must be >= inner_radius");
+    if (c.wall_thickness && std::abs(c.outer_radius - c.inner_radius - *c.wall_thickness) > 1e-9)
+      t.fail("outer_radius", "must equal inner_radius + wall_thickness");
     c.mass = t.optional_number("mass", dim::kMass, Bounds::positive());
     c.inertia = t.optional_number("inertia", dim::kInertia, Bounds::positive());
-    c.wall_thickness = t.optional_number("wall_thickness", dim::kLength, Bounds::positive());
     c.density = t.optional_number("density", dim::kDensity, Bounds::positive());
     if (!c.mass && !(c.wall_thickness && c.density))
       t.fail("mass", "give 'mass' (and optionally 'inertia'), or 'wall_thickness' and 'density'");

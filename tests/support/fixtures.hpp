@@ -3,6 +3,7 @@
 #include <sstream>
 #include <string>
 
+#include "coupling/motion_factory.hpp"
 #include "dem/world.hpp"
 #include "run/scene.hpp"
 #include "scenario/scenario.hpp"
@@ -13,6 +14,25 @@ inline Scene scene_from(const std::string& toml, const std::string& file = "test
   std::ostringstream log;
   const Scenario s = parse_scenario(toml, file);
   return build_scene(s, std::nullopt, log);
+}
+
+// A scene with its container motion ([container] scenarios).
+struct Coupled {
+  Scene scene;
+  std::unique_ptr<coupling::ContainerMotion> motion;
+  void step() {
+    motion->before_step(*scene.world);
+    scene.world->step();
+    motion->after_step(*scene.world);
+  }
+};
+
+inline Coupled coupled_from(const std::string& toml, const std::vector<Override>& overrides = {}) {
+  std::ostringstream log;
+  const Scenario s = parse_scenario(toml, "test.toml", overrides);
+  Coupled c{build_scene(s, coupling::initial_container_pose(s), log), nullptr};
+  c.motion = coupling::make_container_motion(s, *c.scene.world, c.scene.container_wall, log);
+  return c;
 }
 
 // Index of the particle created as number `id` (the solver may have reordered them).

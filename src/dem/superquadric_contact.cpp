@@ -1,0 +1,330 @@
+#include "dem/superquadric_contact.hpp"
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+
+namespace drumroll::dem {
+
+namespace {
+
+constexpr int kNewtonIterations = 40;
+constexpr int kLineIterations = 30;
+
+double sign(double v) { return v < 0 ? -1.0 : 1.0; }
+
+// Solves G(x0 + t dir) = 1 for t >= 0 where G(x0) < 1 (dir a unit vector). G is convex along the
+// line, so Newton overshoots at most once and then converges monotonically; a bracket guards it.
+double exit_distance(const SqBody& b, const Vec3& x0, const Vec3& dir) {
+  double lo = 0, hi = 4.0 * b.bound + (x0 - b.centre).norm();
+  double t = 0;
+  for (int it = 0; it < kLineIterations; ++it) {
+    const Gauge q = gauge(b, x0 + t * dir, false);
+    const double f = q.g - 1.0;
+    if (f < 0) lo = t; else hi = t;
+    const double df = q.grad.dot(dir);
+    double next = (df > 0) ? t - f / df : 0.5 * (lo + hi);
+    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
+    if (std::abs(next - t) < 1e-13 * b.bound) return next;
+    t = next;
+  }
+  return t;
+}
+
+}  // namespace
+
+Gauge gauge(const SqBody& b, const Vec3& x, bool with_hessian) {
+  Gauge out;
+  const Vec3 d = x - b.centre;
+  if (b.sphere) {
+    const double r = d.norm();
+    if (r == 0.0) return out;
+    const double inv = 1.0 / (b.half_axes.x() * r);
+    out.g = r / b.half_axes.x();
+    out.grad = d * inv;
+    if (with_hessian) out.hess = (Mat3::Identity() - d * d.transpose() / (r * r)) * inv;
+    return out;
+  }
+  const Vec3 y = b.rotation.transpose() * d;
+  const double n = b.n;
+  Vec3 p, q, s, dF;
+  double F = 0;
+  for (int i = 0; i < 3; ++i) {
+    const double u = std::abs(y[i]) / b.half_axes[i];
+    if (u > 0) {
+      p[i] = std::exp(n * std::log(u));  // u^n
+      q[i] = p[i] / u;                   // u^(n-1)
+      s[i] = q[i] / u;                   // u^(n-2)
+    } else {
+      p[i] = q[i] = 0;
+      s[i] = (n == 2.0) ? 1.0 : 0.0;
+    }
+    F += p[i];
+    dF[i] = n * sign(y[i]) * q[i] / b.half_axes[i];
+  }
+  if (F <= 0) return out;
+  out.g = std::exp(std::log(F) / n);
+  const double k = out.g / (n * F);
+  const Vec3 grad_body = k * dF;
+  out.grad = b.rotation * grad_body;
+  if (with_hessian) {
+    Mat3 H = (1.0 / n - 1.0) / F * (dF * dF.transpose());
+    for (int i = 0; i < 3; ++i) H(i, i) += n * (n - 1.0) * s[i] / (b.half_axes[i] * b.half_axes[i]);
+    out.hess = b.rotation * (k * H) * b.rotation.transpose();
+  }
+  return out;
+}
+
+Vec3 superquadric_support(const Vec3& a, double n, const Vec3& d) {
+  if (n == 2.0 && a.x() == a.y() && a.y() == a.z()) return a.x() * d.normalized();
+  Vec3 t = a.cwiseProduct(d).cwiseAbs();
+  const double m = t.maxCoeff();
+  if (m == 0) return Vec3::Zero();
+  t /= m;
+  const double e = 1.0 / (n - 1.0);
+  Vec3 w;
+  double sum = 0;
+  for (int i = 0; i < 3; ++i) {
+    w[i] = t[i] > 0 ? std::exp(e * std::log(t[i])) : 0.0;  // t^(1/(n-1))
+    sum += w[i] * t[i];                                     // t^(n/(n-1))
+  }
+  const double k = std::exp(-std::log(sum) / n);
+  return Vec3(sign(d.x()) * a.x() * w.x() * k, sign(d.y()) * a.y() * w.y() * k, sign(d.z()) * a.z() * w.z() * k);
+}
+
+bool obb_overlap(const SqBody& A, const SqBody& B) {
+  // Separating-axis test for two oriented boxes (Gottschalk, Lin & Manocha 1996): 15 axes.
+  const Mat3& Ra = A.rotation;
+  const Mat3& Rb = B.rotation;
+  const Vec3& a = A.half_axes;
+  const Vec3& b = B.half_axes;
+  const Mat3 R = Ra.transpose() * Rb;
+  const Vec3 t = Ra.transpose() * (B.centre - A.centre);
+  Mat3 absR = R.cwiseAbs().array() + 1e-12;
+  for (int i = 0; i < 3; ++i)
+    if (std::abs(t[i]) > a[i] + b.dot(absR.row(i))) return false;
+  for (int j = 0; j < 3; ++j)
+    if (std::abs(t.dot(R.col(j))) > a.dot(absR.col(j)) + b[j]) return false;
+  for (int i = 0; i < 3; ++i) {
+    const int i1 = (i + 1) % 3, i2 = (i + 2) % 3;
+    for (int j = 0; j < 3; ++j) {
+      const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+      const double ra = a[i1] * absR(i2, j) + a[i2] * absR(i1, j);
+      const double rb = b[j1] * absR(i, j2) + b[j2] * absR(i, j1);
+      if (std::abs(t[i2] * R(i1, j) - t[i1] * R(i2, j)) > ra + rb) return false;
+    }
+  }
+  return true;
+}
+
+namespace {
+
+// Newton on the midway-point system from (X, lambda). False if it did not converge.
+bool solve_midway(const SqBody& A, const SqBody& B, Vec3& X, double& lambda, Gauge& ga, Gauge& gb);
+
+}  // namespace
+
+SqResult superquadric_pair(const SqBody& A, const SqBody& B, SuperquadricWarmStart& warm, ContactGeometry& g) {
+  const Vec3 d = B.centre - A.centre;
+  const double reach = A.bound + B.bound;
+  if (d.squaredNorm() >= reach * reach) return SqResult::Apart;
+  if (!obb_overlap(A, B)) return SqResult::Apart;
+
+  Vec3 X;
+  double lambda = 1.0;
+  Gauge ga, gb;
+  bool converged = false;
+  if (warm.valid) {
+    // Last step's midway point, unless the grains have since moved it off the pair.
+    X = A.centre + A.rotation * warm.midway_body;
+    lambda = warm.lambda;
+    if ((X - A.centre).norm() < reach && (X - B.centre).norm() < reach) converged = solve_midway(A, B, X, lambda, ga, gb);
+  }
+  if (!converged) {  // cold start on the line of centres, split in the ratio of the bounding radii
+    X = A.centre + d * (A.bound / reach);
+    const Gauge a0 = gauge(A, X, false), b0 = gauge(B, X, false);
+    lambda = b0.grad.norm() > 0 ? a0.grad.norm() / b0.grad.norm() : 1.0;
+    converged = solve_midway(A, B, X, lambda, ga, gb);
+  }
+  if (!converged) {
+    warm.valid = false;
+    return SqResult::Failed;
+  }
+  warm.midway_body = A.rotation.transpose() * (X - A.centre);
+  warm.lambda = lambda;
+  warm.valid = true;
+  const double level = 0.5 * (ga.g + gb.g);
+  if (level >= 1.0) return SqResult::Apart;
+
+  // Common normal (from B into A), then the two surface points on the normal line through X.
+  const Vec3 n = (gb.grad.normalized() - ga.grad.normalized()).normalized();
+  const double ta = exit_distance(A, X, -n);
+  const double tb = exit_distance(B, X, n);
+  g.normal = n;
+  g.overlap = ta + tb;
+  g.point = X + 0.5 * (tb - ta) * n;
+  return SqResult::Touching;
+}
+
+namespace {
+
+bool solve_midway(const SqBody& A, const SqBody& B, Vec3& X, double& lambda, Gauge& ga, Gauge& gb) {
+  const double size = std::min(A.bound, B.bound);
+  // Residual scaled so both blocks are dimensionless: size (grad G_A + lambda grad G_B), G_A - G_B.
+  auto residual = [&](const Gauge& a, const Gauge& b, double lam) {
+    Eigen::Vector4d r;
+    r.head<3>() = size * (a.grad + lam * b.grad);
+    r[3] = a.g - b.g;
+    return r;
+  };
+  ga = gauge(A, X, true), gb = gauge(B, X, true);
+  Eigen::Vector4d r = residual(ga, gb, lambda);
+  bool converged = false;
+  for (int it = 0; it < kNewtonIterations; ++it) {
+    Eigen::Matrix4d J;
+    J.topLeftCorner<3, 3>() = ga.hess + lambda * gb.hess;
+    J.topRightCorner<3, 1>() = gb.grad;
+    J.bottomLeftCorner<1, 3>() = (ga.grad - gb.grad).transpose();
+    J(3, 3) = 0;
+    Eigen::Vector4d rhs;
+    rhs.head<3>() = -(ga.grad + lambda * gb.grad);
+    rhs[3] = -(ga.g - gb.g);
+    const Eigen::Vector4d step = J.partialPivLu().solve(rhs);
+    if (!step.allFinite()) break;
+    Vec3 dx = step.head<3>();
+    double dl = step[3];
+    const double len = dx.norm();
+    if (len > 0.5 * size) dx *= 0.5 * size / len, dl *= 0.5 * size / len;
+    // Backtracking on |r|^2 keeps the iteration from wandering off when started far away.
+    double scale = 1.0;
+    Gauge na, nb;
+    double nl = lambda;
+    Eigen::Vector4d nr;
+    for (int bt = 0; bt < 12; ++bt) {
+      nl = lambda + scale * dl;
+      if (nl <= 0) nl = 0.5 * lambda;
+      const Vec3 nx = X + scale * dx;
+      na = gauge(A, nx, true), nb = gauge(B, nx, true);
+      nr = residual(na, nb, nl);
+      if (nr.squaredNorm() <= r.squaredNorm() || bt == 11) {
+        X = nx;
+        break;
+      }
+      scale *= 0.5;
+    }
+    lambda = nl;
+    ga = na, gb = nb, r = nr;
+    if (scale * dx.norm() < 1e-11 * size && std::abs(r[3]) < 1e-11) {
+      converged = true;
+      break;
+    }
+  }
+  return converged && X.allFinite() && lambda > 0 && ga.grad.squaredNorm() > 0 && gb.grad.squaredNorm() > 0;
+}
+
+}  // namespace
+
+SqResult superquadric_plane(const SqBody& a, const Vec3& origin, const Vec3& normal, ContactGeometry& g) {
+  const Vec3 s = a.centre + a.rotation * superquadric_support(a.half_axes, a.n, a.rotation.transpose() * (-normal));
+  const double depth = -(s - origin).dot(normal);
+  if (depth <= 0) return SqResult::Apart;
+  g.normal = normal;
+  g.overlap = depth;
+  g.point = s + 0.5 * depth * normal;
+  return SqResult::Touching;
+}
+
+SqResult superquadric_cylinder_side(const SqBody& a, const Vec3& origin, const Vec3& axis, double radius,
+                                    double half_length, ContactGeometry& g) {
+  // The grain's point farthest from the axis has a radial outward normal: iterate the support
+  // point in the radial direction through the current estimate (converges in a few steps for a
+  // grain much smaller than the cylinder).
+  auto radial_of = [&](const Vec3& p) {
+    const Vec3 q = p - origin;
+    return Vec3(q - q.dot(axis) * axis);
+  };
+  Vec3 rad = radial_of(a.centre);
+  if (rad.squaredNorm() == 0) rad = axis.unitOrthogonal();
+  Vec3 e = rad.normalized(), s = a.centre;
+  for (int it = 0; it < 8; ++it) {
+    s = a.centre + a.rotation * superquadric_support(a.half_axes, a.n, a.rotation.transpose() * e);
+    const Vec3 next = radial_of(s).normalized();
+    const bool done = (next - e).squaredNorm() < 1e-24;
+    e = next;
+    if (done) break;
+  }
+  const double rho = radial_of(s).norm();
+  const double depth = rho - radius;
+  if (depth <= 0 || std::abs((s - origin).dot(axis)) > half_length) return SqResult::Apart;
+  g.normal = -e;
+  g.overlap = depth;
+  g.point = s - 0.5 * depth * e;
+  return SqResult::Touching;
+}
+
+SqResult superquadric_cylinder_cap(const SqBody& a, const Vec3& origin, const Vec3& axis, double radius,
+                                   double half_length, int side, ContactGeometry& g) {
+  const Vec3 n = -side * axis;  // from the cap into the grain
+  const SqResult r = superquadric_plane(a, origin + side * half_length * axis, n, g);
+  if (r != SqResult::Touching) return r;
+  const Vec3 q = g.point - origin;
+  if ((q - q.dot(axis) * axis).squaredNorm() > radius * radius) return SqResult::Apart;
+  return r;
+}
+
+SqResult superquadric_triangle(const SqBody& a, const Vec3& p0, const Vec3& p1, const Vec3& p2,
+                               ContactGeometry& g, ClosestPoint& where) {
+  // Face: the support point against the face normal (oriented towards the grain), if it lies
+  // over the triangle.
+  Vec3 n = (p1 - p0).cross(p2 - p0).normalized();
+  if (n.dot(a.centre - p0) < 0) n = -n;
+  const SqResult face = superquadric_plane(a, p0, n, g);
+  if (face == SqResult::Apart) return face;
+  const Vec3 deepest = g.point - 0.5 * g.overlap * n;
+  const ClosestPoint cp = closest_point_on_triangle(deepest, p0, p1, p2);
+  if (cp.region == TriangleRegion::Face) {
+    where = cp;
+    return SqResult::Touching;
+  }
+  // Edges and vertices inside the grain: the deepest one (smallest gauge) pushes the grain out
+  // along -grad G, by the distance from that point to the grain's surface.
+  const Vec3 v[3] = {p0, p1, p2};
+  double best = 1.0;
+  Vec3 best_point = Vec3::Zero();
+  ClosestPoint best_where;
+  for (int k = 0; k < 3; ++k) {
+    const Vec3 e0 = v[k], e1 = v[(k + 1) % 3];
+    const Vec3 e = e1 - e0;
+    // Minimise G along the edge: convex in t; Newton with clamping.
+    double t = std::clamp((a.centre - e0).dot(e) / e.squaredNorm(), 0.0, 1.0);
+    for (int it = 0; it < 12; ++it) {
+      const Gauge q = gauge(a, e0 + t * e, true);
+      const double d1 = q.grad.dot(e), d2 = e.dot(q.hess * e);
+      if (!(d2 > 0)) break;
+      const double next = std::clamp(t - d1 / d2, 0.0, 1.0);
+      if (std::abs(next - t) < 1e-12) { t = next; break; }
+      t = next;
+    }
+    const double gq = gauge(a, e0 + t * e, false).g;
+    if (gq < best) {
+      best = gq;
+      best_point = e0 + t * e;
+      best_where.point = best_point;
+      if (t <= 0.0) best_where.region = TriangleRegion::Vertex, best_where.local_index = k;
+      else if (t >= 1.0) best_where.region = TriangleRegion::Vertex, best_where.local_index = (k + 1) % 3;
+      else best_where.region = TriangleRegion::Edge, best_where.local_index = k;
+    }
+  }
+  if (best >= 1.0) return SqResult::Apart;
+  const Gauge q = gauge(a, best_point, false);
+  if (q.grad.squaredNorm() == 0) return SqResult::Failed;
+  const Vec3 out = q.grad.normalized();
+  const double depth = exit_distance(a, best_point, out);
+  g.normal = -out;
+  g.overlap = depth;
+  g.point = best_point + 0.5 * depth * out;
+  where = best_where;
+  return SqResult::Touching;
+}
+
+}  // namespace drumroll::dem

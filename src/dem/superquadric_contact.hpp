@@ -1,0 +1,82 @@
+#pragma once
+// Contact detection for super-quadric grains, |x/a|^n + |y/b|^n + |z/c|^n <= 1 in the body frame.
+//
+// Shape function: the gauge G(y) = (sum |y_i / a_i|^n)^(1/n), homogeneous of degree one (G = 1 on
+// the surface, G < 1 inside), which keeps Newton well conditioned for blocky shapes.
+//
+// Grain-grain: the midway-point method of Podlozhnyuk, Pirker & Kloss, "Efficient implementation
+// of superquadric particles in Discrete Element Method within an open-source framework", Comp.
+// Part. Mech. 4 (2017) 101-118. The midway point X solves
+//     grad G_A(X) + lambda grad G_B(X) = 0,   G_A(X) = G_B(X)    (lambda > 0),
+// i.e. it minimises max(G_A, G_B): the grains overlap iff G_A(X) < 1. The contact normal is the
+// common normal at X; the surface points of A and B on the normal line through X bound the
+// overlap, and the contact point is their midpoint. Newton on the bordered system, warm-started
+// from the last step's midway point (stored in A's body frame); a damped Newton with
+// backtracking is the fallback; a solve that still fails is counted, never returned as NaN.
+// For two spheres (n = 2, a = b = c) this is exactly the sphere contact of sphere_geometry.hpp.
+//
+// Grain-wall: planes and end caps use the closed-form support point; the inside of a cylinder
+// iterates the support point towards the farthest point from the axis; triangles test the face
+// (support point), then edges (minimum of G along the segment) and vertices (G at the vertex).
+#include "dem/contact_geometry.hpp"
+#include "dem/math.hpp"
+#include "dem/particles.hpp"
+#include "dem/triangle_mesh.hpp"
+
+namespace drumroll::dem {
+
+// A grain prepared for contact tests.
+struct SqBody {
+  Vec3 centre;
+  Mat3 rotation;     // body -> world
+  Vec3 half_axes;
+  double n = 2;
+  double bound = 0;  // bounding radius
+  bool sphere = false;
+};
+
+inline SqBody superquadric_body(const Particles& p, std::size_t i) {
+  SqBody b;
+  b.centre = p.state.x[i];
+  b.rotation = p.state.q[i].toRotationMatrix();
+  b.half_axes = p.props.half_axes[i];
+  b.n = p.props.blockiness[i];
+  b.bound = p.props.bound_radius[i];
+  b.sphere = p.props.shape[i] == ShapeKind::Sphere;
+  return b;
+}
+
+struct SuperquadricWarmStart {
+  Vec3 midway_body = Vec3::Zero();  // last midway point in the lower-index grain's body frame
+  double lambda = 1.0;
+  bool valid = false;
+};
+
+enum class SqResult { Apart, Touching, Failed };
+
+// Gauge value, gradient and (optionally) Hessian at the world point x.
+struct Gauge {
+  double g = 0;
+  Vec3 grad = Vec3::Zero();
+  Mat3 hess = Mat3::Zero();
+};
+Gauge gauge(const SqBody& b, const Vec3& x, bool with_hessian);
+
+// Support point in the body frame: the surface point farthest along body direction d.
+Vec3 superquadric_support(const Vec3& half_axes, double n, const Vec3& d);
+
+// A against B; on Touching, g.normal points from B into A.
+SqResult superquadric_pair(const SqBody& a, const SqBody& b, SuperquadricWarmStart& warm, ContactGeometry& g);
+SqResult superquadric_plane(const SqBody& a, const Vec3& origin, const Vec3& normal, ContactGeometry& g);
+SqResult superquadric_cylinder_side(const SqBody& a, const Vec3& origin, const Vec3& axis, double radius,
+                                    double half_length, ContactGeometry& g);
+SqResult superquadric_cylinder_cap(const SqBody& a, const Vec3& origin, const Vec3& axis, double radius,
+                                   double half_length, int side, ContactGeometry& g);
+// Two-sided triangle; `where` reports the region the contact lies in (for shared-feature rules).
+SqResult superquadric_triangle(const SqBody& a, const Vec3& p0, const Vec3& p1, const Vec3& p2,
+                               ContactGeometry& g, ClosestPoint& where);
+
+// Oriented-box rejection (separating-axis test) before any exact test.
+bool obb_overlap(const SqBody& a, const SqBody& b);
+
+}  // namespace drumroll::dem

@@ -1,0 +1,151 @@
+#include "rigid/ramp_world.hpp"
+
+#include <btBulletDynamicsCommon.h>
+
+#include <cmath>
+
+namespace drumroll::rigid {
+
+namespace {
+btVector3 bt(const Vec3& v) { return btVector3(v.x(), v.y(), v.z()); }
+Vec3 from_bt(const btVector3& v) { return Vec3(v.x(), v.y(), v.z()); }
+Vec3 rotate_z(const Vec3& v, double a) {
+  const double c = std::cos(a), s = std::sin(a);
+  return Vec3(c * v.x() - s * v.y(), s * v.x() + c * v.y(), v.z());
+}
+double wrap(double a) { return std::remainder(a, 2.0 * kPi); }
+}  // namespace
+
+Vec3 RigidState::axis_velocity() const {
+  // v_axis = v_com + omega x (axis - com)
+  return com_velocity + Vec3(0, 0, omega).cross(axis - com);
+}
+
+struct RampWorld::Impl {
+  btDefaultCollisionConfiguration config;
+  btCollisionDispatcher dispatcher{&config};
+  btDbvtBroadphase broadphase;
+  btSequentialImpulseConstraintSolver solver;
+  btDiscreteDynamicsWorld world{&dispatcher, &broadphase, &solver, &config};
+  btStaticPlaneShape ramp_shape{btVector3(0, 1, 0), 0};
+  btStaticPlaneShape floor_shape{btVector3(0, 1, 0), 0};
+  btCylinderShapeZ cylinder{btVector3(1, 1, 1)};
+  btCompoundShape compound;
+  std::unique_ptr<btRigidBody> ramp, floor, container;
+  double angle = 0;  // unwrapped
+  double wrapped = 0;
+
+  Impl(double angle_rad, const ContainerBody& b)
+      : ramp_shape(btVector3(std::sin(angle_rad), std::cos(angle_rad), 0), 0), cylinder(btVector3(b.outer_radius, b.outer_radius, 0.5 * b.length)) {}
+  ~Impl() {
+    for (auto* body : {container.get(), floor.get(), ramp.get()})
+      if (body) world.removeRigidBody(body);
+  }
+};
+
+RampWorld::RampWorld(const RampGeometry& ramp, const ContainerBody& body, const Vec3& gravity, double step,
+                     const Vec3& axis, double angle)
+    : impl_(std::make_unique<Impl>(ramp.angle, body)), body_(body), gravity_(gravity), step_(step) {
+  Impl& m = *impl_;
+  // Bullet's defaults are tuned for metre-sized bodies: a 4 cm collision margin (as large as the
+  // whole container) and a 2 cm contact-breaking threshold. For a 4 cm cylinder we use 0.1 mm
+  // for both, far below the container's size yet far above the ~5 um it moves in one step.
+  // The cylinder's margin lies inside its dimensions (Bullet subtracts it), so it rolls on R.
+  gContactBreakingThreshold = 1e-4;
+  m.cylinder.setMargin(1e-4);
+  m.world.setGravity(bt(gravity));
+  btContactSolverInfo& info = m.world.getSolverInfo();
+  info.m_numIterations = 50;   // one body, two contacts: iterations are cheap; converge fully
+  info.m_splitImpulse = true;  // correct penetration without feeding energy into the velocity
+  info.m_splitImpulsePenetrationThreshold = -1e-6;
+
+  // Ramp and floor are two half-spaces whose union is the ramp-floor profile: above the ramp's
+  // foot the floor plane lies below the ramp, beyond it the ramp plane lies below the floor. The
+  // junction is sharp; the container meets it in a rigid impact.
+  auto make_static = [&](btStaticPlaneShape& shape) {
+    btRigidBody::btRigidBodyConstructionInfo ci(0.0, nullptr, &shape);
+    auto b = std::make_unique<btRigidBody>(ci);
+    // Bullet combines friction and restitution as products, and rolling friction as
+    // r0 f1 + f0 r1: with f = e = 1 and r = 0 here, the container's own coefficients rule.
+    b->setFriction(1.0);
+    b->setRestitution(1.0);
+    b->setRollingFriction(0.0);
+    m.world.addRigidBody(b.get());
+    return b;
+  };
+  m.ramp = make_static(m.ramp_shape);
+  m.floor = make_static(m.floor_shape);
+
+  // The container: its frame is the centre of mass; the cylinder sits at -com_offset in it.
+  btTransform child;
+  child.setIdentity();
+  child.setOrigin(bt(-body.com_offset));
+  m.compound.addChildShape(child, &m.cylinder);
+  btRigidBody::btRigidBodyConstructionInfo ci(body.mass, nullptr, &m.compound, btVector3(body.inertia, body.inertia, body.inertia));
+  m.container = std::make_unique<btRigidBody>(ci);
+  btTransform start;
+  start.setIdentity();
+  start.setRotation(btQuaternion(btVector3(0, 0, 1), angle));
+  start.setOrigin(bt(axis + rotate_z(body.com_offset, angle)));
+  m.container->setWorldTransform(start);
+  // Planar motion: the experiment rolls straight; the z force and the x, y torques of an
+  // asymmetric fill are taken by the ramp's supports.
+  m.container->setLinearFactor(btVector3(1, 1, 0));
+  m.container->setAngularFactor(btVector3(0, 0, 1));
+  m.container->setFriction(body.friction);
+  m.container->setRestitution(body.restitution);
+  m.container->setRollingFriction(body.rolling_resistance);
+  m.container->setDamping(0, 0);
+  // Bullet puts bodies slower than 0.8 m/s and 1 rad/s to sleep after 2 s: our container is
+  // that slow for much of its run, so sleeping is off.
+  m.container->setActivationState(DISABLE_DEACTIVATION);
+  m.world.addRigidBody(m.container.get());
+  m.angle = angle;
+  m.wrapped = wrap(angle);
+}
+
+RampWorld::~RampWorld() = default;
+
+void RampWorld::step(const Vec3& force, const Vec3& torque) {
+  Impl& m = *impl_;
+  m.container->applyCentralForce(bt(force));
+  m.container->applyTorque(bt(torque));
+  m.world.stepSimulation(step_, 1, step_);  // exactly one fixed internal step
+  btQuaternion q = m.container->getWorldTransform().getRotation();
+  const double now = 2.0 * std::atan2(q.z(), q.w());
+  m.angle += wrap(now - m.wrapped);
+  m.wrapped = wrap(now);
+}
+
+RigidState RampWorld::state() const {
+  const Impl& m = *impl_;
+  RigidState s;
+  s.angle = m.angle;
+  s.com = from_bt(m.container->getCenterOfMassPosition());
+  s.com_velocity = from_bt(m.container->getLinearVelocity());
+  s.omega = m.container->getAngularVelocity().z();
+  s.axis = s.com - rotate_z(body_.com_offset, s.angle);
+  return s;
+}
+
+void RampWorld::set_state(const RigidState& s) {
+  Impl& m = *impl_;
+  btTransform t;
+  t.setIdentity();
+  t.setRotation(btQuaternion(btVector3(0, 0, 1), s.angle));
+  t.setOrigin(bt(s.com));
+  m.container->setWorldTransform(t);
+  m.container->setLinearVelocity(bt(s.com_velocity));
+  m.container->setAngularVelocity(btVector3(0, 0, s.omega));
+  m.angle = s.angle;
+  m.wrapped = wrap(s.angle);
+}
+
+double RampWorld::kinetic_energy() const {
+  const RigidState s = state();
+  return 0.5 * body_.mass * s.com_velocity.squaredNorm() + 0.5 * body_.inertia * s.omega * s.omega;
+}
+
+double RampWorld::potential_energy() const { return -body_.mass * gravity_.dot(state().com); }
+
+}  // namespace drumroll::rigid

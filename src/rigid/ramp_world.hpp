@@ -1,0 +1,50 @@
+#pragma once
+// The rigid side: Bullet (double precision) rolls the container on the ramp and the floor.
+// Bullet types stay inside ramp_world.cpp; callers see poses, velocities, forces and torques.
+#include <memory>
+
+#include "dem/math.hpp"
+#include "rigid/container_body.hpp"
+#include "rigid/ramp_geometry.hpp"
+
+namespace drumroll::rigid {
+
+struct RigidState {
+  Vec3 axis = Vec3::Zero();      // position of the container's axis (z = 0 plane) [m]
+  double angle = 0;              // rotation about z [rad], positive counter-clockwise
+  Vec3 com = Vec3::Zero();       // centre of mass [m]
+  Vec3 com_velocity = Vec3::Zero();
+  double omega = 0;              // [rad/s]
+  Vec3 axis_velocity() const;    // velocity of the axis point [m/s]
+};
+
+class RampWorld {
+ public:
+  // The container starts at rest with its axis at `axis` and rotation `angle`.
+  RampWorld(const RampGeometry& ramp, const ContainerBody& body, const Vec3& gravity, double step,
+            const Vec3& axis, double angle);
+  ~RampWorld();
+  RampWorld(const RampWorld&) = delete;
+  RampWorld& operator=(const RampWorld&) = delete;
+
+  // Advances one fixed step under gravity, the ramp and floor contacts and the given external
+  // load (force at the centre of mass, torque about it, both held over the step).
+  void step(const Vec3& force, const Vec3& torque);
+  RigidState state() const;
+  double step_size() const { return step_; }
+  double kinetic_energy() const;
+  double potential_energy() const;  // M g y_com, from the floor
+  const ContainerBody& body() const { return body_; }
+
+  // Direct access for a restart (checkpoints).
+  void set_state(const RigidState& s);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  ContainerBody body_;
+  Vec3 gravity_;
+  double step_;
+};
+
+}  // namespace drumroll::rigid

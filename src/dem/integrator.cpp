@@ -7,18 +7,36 @@ namespace drumroll::dem {
 
 namespace {
 
+// sin and cos of x; a Taylor polynomial (exact to round-off for |x| < 0.1, the angles one step
+// sweeps) instead of the library call that dominated the rotation's cost.
+inline void sin_cos(double x, double& s, double& c) {
+  if (std::abs(x) > 0.1) {
+    s = std::sin(x), c = std::cos(x);
+    return;
+  }
+  const double x2 = x * x;
+  s = x * (1 - x2 / 6 * (1 - x2 / 20 * (1 - x2 / 42 * (1 - x2 / 72))));
+  c = 1 - x2 / 2 * (1 - x2 / 12 * (1 - x2 / 30 * (1 - x2 / 56 * (1 - x2 / 90))));
+}
+
 // Rotation about body axis k by the angle that axis's angular velocity sweeps in h: the
 // orientation turns by +phi, the body-frame angular momentum by -phi (dL/dt = L x omega).
 void rotate_about_body_axis(Quat& q, Vec3& L, const Vec3& inertia, int k, double h) {
   const double phi = h * L[k] / inertia[k];
-  const double c = std::cos(phi), s = std::sin(phi);
+  double sh, ch;  // of phi / 2
+  sin_cos(0.5 * phi, sh, ch);
+  const double s = 2 * sh * ch, c = 1 - 2 * sh * sh;
   const int a = (k + 1) % 3, b = (k + 2) % 3;
   const double la = L[a], lb = L[b];
   L[a] = c * la + s * lb;
   L[b] = -s * la + c * lb;
-  Vec3 axis = Vec3::Zero();
-  axis[k] = 1.0;
-  q = q * Quat(Eigen::AngleAxisd(phi, axis));
+  // q * (ch, sh e_k), written out.
+  const Vec3 v = q.vec();
+  const double w = q.w();
+  Vec3 e = Vec3::Zero();
+  e[k] = sh;
+  const Vec3 nv = w * e + ch * v + v.cross(e);
+  q = Quat(w * ch - v.dot(e), nv.x(), nv.y(), nv.z());
 }
 
 inline bool isotropic(const ParticleProperties& pr, std::size_t i) {

@@ -13,11 +13,13 @@ constexpr int kLineIterations = 30;
 
 double sign(double v) { return v < 0 ? -1.0 : 1.0; }
 
-// Solves G(x0 + t dir) = 1 for t >= 0 where G(x0) < 1 (dir a unit vector). G is convex along the
-// line, so Newton overshoots at most once and then converges monotonically; a bracket guards it.
-double exit_distance(const SqBody& b, const Vec3& x0, const Vec3& dir) {
+// Solves G(x0 + t dir) = 1 for t >= 0 where G(x0) = g0 < 1 with gradient grad0 there (dir a unit
+// vector). The first-order guess starts Newton close (G is nearly linear over a small overlap);
+// G is convex along the line, so Newton overshoots at most once; a bracket guards it.
+double exit_distance(const SqBody& b, const Vec3& x0, const Vec3& dir, double g0, const Vec3& grad0) {
   double lo = 0, hi = 4.0 * b.bound + (x0 - b.centre).norm();
-  double t = 0;
+  const double slope = grad0.dot(dir);
+  double t = slope > 0 ? std::min((1.0 - g0) / slope, hi) : 0.0;
   for (int it = 0; it < kLineIterations; ++it) {
     const Gauge q = gauge(b, x0 + t * dir, false);
     const double f = q.g - 1.0;
@@ -25,7 +27,7 @@ double exit_distance(const SqBody& b, const Vec3& x0, const Vec3& dir) {
     const double df = q.grad.dot(dir);
     double next = (df > 0) ? t - f / df : 0.5 * (lo + hi);
     if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    if (std::abs(next - t) < 1e-13 * b.bound) return next;
+    if (std::abs(next - t) < 1e-11 * b.bound) return next;
     t = next;
   }
   return t;
@@ -47,14 +49,17 @@ Gauge gauge(const SqBody& b, const Vec3& x, bool with_hessian) {
   }
   const Vec3 y = b.rotation.transpose() * d;
   const double n = b.n;
+  // u_i^n for the three axes in one vectorised log/exp (the fourth lane is padding).
+  const Eigen::Array4d u(std::abs(y.x()) / b.half_axes.x(), std::abs(y.y()) / b.half_axes.y(),
+                         std::abs(y.z()) / b.half_axes.z(), 1.0);
+  const Eigen::Array4d pw = (n * u.log()).exp();
   Vec3 p, q, s, dF;
   double F = 0;
   for (int i = 0; i < 3; ++i) {
-    const double u = std::abs(y[i]) / b.half_axes[i];
-    if (u > 0) {
-      p[i] = std::exp(n * std::log(u));  // u^n
-      q[i] = p[i] / u;                   // u^(n-1)
-      s[i] = q[i] / u;                   // u^(n-2)
+    if (u[i] > 0) {
+      p[i] = pw[i];        // u^n
+      q[i] = p[i] / u[i];  // u^(n-1)
+      s[i] = q[i] / u[i];  // u^(n-2)
     } else {
       p[i] = q[i] = 0;
       s[i] = (n == 2.0) ? 1.0 : 0.0;
@@ -120,7 +125,7 @@ bool obb_overlap(const SqBody& A, const SqBody& B) {
 namespace {
 
 // Newton on the midway-point system from (X, lambda). False if it did not converge.
-bool solve_midway(const SqBody& A, const SqBody& B, Vec3& X, double& lambda, Gauge& ga, Gauge& gb);
+bool solve_midway(const SqBody& A, const SqBody& B, Vec3& X, double& lambda, Gauge& ga, Gauge& gb, double accept);
 
 }  // namespace
 
@@ -138,13 +143,17 @@ SqResult superquadric_pair(const SqBody& A, const SqBody& B, SuperquadricWarmSta
     // Last step's midway point, unless the grains have since moved it off the pair.
     X = A.centre + A.rotation * warm.midway_body;
     lambda = warm.lambda;
-    if ((X - A.centre).norm() < reach && (X - B.centre).norm() < reach) converged = solve_midway(A, B, X, lambda, ga, gb);
+    // Warm: accept after a step below 3e-3 of the grain size (an error ~1e-5 of it, a normal off
+    // by ~1e-5 rad). Grains move ~1e-3 of their size per step, so a warm solve usually ends after
+    // its first step, and the next step's solve refines it: the error does not accumulate.
+    if ((X - A.centre).norm() < reach && (X - B.centre).norm() < reach)
+      converged = solve_midway(A, B, X, lambda, ga, gb, 3e-3);
   }
   if (!converged) {  // cold start on the line of centres, split in the ratio of the bounding radii
     X = A.centre + d * (A.bound / reach);
     const Gauge a0 = gauge(A, X, false), b0 = gauge(B, X, false);
     lambda = b0.grad.norm() > 0 ? a0.grad.norm() / b0.grad.norm() : 1.0;
-    converged = solve_midway(A, B, X, lambda, ga, gb);
+    converged = solve_midway(A, B, X, lambda, ga, gb, 1e-6);  // cold: to ~1e-12 of the grain size
   }
   if (!converged) {
     warm.valid = false;
@@ -158,8 +167,8 @@ SqResult superquadric_pair(const SqBody& A, const SqBody& B, SuperquadricWarmSta
 
   // Common normal (from B into A), then the two surface points on the normal line through X.
   const Vec3 n = (gb.grad.normalized() - ga.grad.normalized()).normalized();
-  const double ta = exit_distance(A, X, -n);
-  const double tb = exit_distance(B, X, n);
+  const double ta = exit_distance(A, X, -n, ga.g, ga.grad);
+  const double tb = exit_distance(B, X, n, gb.g, gb.grad);
   g.normal = n;
   g.overlap = ta + tb;
   g.point = X + 0.5 * (tb - ta) * n;
@@ -168,63 +177,66 @@ SqResult superquadric_pair(const SqBody& A, const SqBody& B, SuperquadricWarmSta
 
 namespace {
 
-bool solve_midway(const SqBody& A, const SqBody& B, Vec3& X, double& lambda, Gauge& ga, Gauge& gb) {
-  const double size = std::min(A.bound, B.bound);
-  // Residual scaled so both blocks are dimensionless: size (grad G_A + lambda grad G_B), G_A - G_B.
-  auto residual = [&](const Gauge& a, const Gauge& b, double lam) {
-    Eigen::Vector4d r;
-    r.head<3>() = size * (a.grad + lam * b.grad);
-    r[3] = a.g - b.g;
-    return r;
+bool solve_midway(const SqBody& A, const SqBody& B, Vec3& X, double& lambda, Gauge& ga, Gauge& gb, double accept) {
+  // Newton in units of the smaller grain (s): unknowns xi = dX / s and d(lambda), so every entry
+  // of the bordered Jacobian is of order one and its closed-form 4x4 inverse is accurate.
+  const double s = std::min(A.bound, B.bound);
+  auto merit = [&](const Gauge& a, const Gauge& b, double lam) {
+    return (s * (a.grad + lam * b.grad)).squaredNorm() + square(a.g - b.g);
   };
   ga = gauge(A, X, true), gb = gauge(B, X, true);
-  Eigen::Vector4d r = residual(ga, gb, lambda);
-  bool converged = false;
+  double m = merit(ga, gb, lambda);
   for (int it = 0; it < kNewtonIterations; ++it) {
+    const Vec3 gA = s * ga.grad, gB = s * gb.grad;
     Eigen::Matrix4d J;
-    J.topLeftCorner<3, 3>() = ga.hess + lambda * gb.hess;
-    J.topRightCorner<3, 1>() = gb.grad;
-    J.bottomLeftCorner<1, 3>() = (ga.grad - gb.grad).transpose();
+    // A tiny ridge keeps the Hessian block regular where it is not (flat faces of very blocky
+    // grains, where the midway point may slide along the faces): the step is then the smallest.
+    J.topLeftCorner<3, 3>() = (s * s) * (ga.hess + lambda * gb.hess) + 1e-9 * Mat3::Identity();
+    J.topRightCorner<3, 1>() = gB;
+    J.bottomLeftCorner<1, 3>() = (gA - gB).transpose();
     J(3, 3) = 0;
     Eigen::Vector4d rhs;
-    rhs.head<3>() = -(ga.grad + lambda * gb.grad);
+    rhs.head<3>() = -(gA + lambda * gB);
     rhs[3] = -(ga.g - gb.g);
-    const Eigen::Vector4d step = J.partialPivLu().solve(rhs);
-    if (!step.allFinite()) break;
-    Vec3 dx = step.head<3>();
+    Eigen::Matrix4d inv;
+    bool invertible = false;
+    J.computeInverseWithCheck(inv, invertible, 1e-24);
+    const Eigen::Vector4d step = invertible ? Eigen::Vector4d(inv * rhs) : Eigen::Vector4d(J.partialPivLu().solve(rhs));
+    if (!step.allFinite()) return false;
+    Vec3 xi = step.head<3>();
     double dl = step[3];
-    const double len = dx.norm();
-    if (len > 0.5 * size) dx *= 0.5 * size / len, dl *= 0.5 * size / len;
-    // Backtracking on |r|^2 keeps the iteration from wandering off when started far away.
+    const double len = xi.norm();
+    if (len > 0.5) xi *= 0.5 / len, dl *= 0.5 / len;
+    // Quadratic convergence: after a step of relative size |xi| the error is ~|xi|^2. Once the
+    // step is below `accept` the stepped point is the answer; only its gauge values and
+    // gradients are still needed.
+    if (len < accept) {
+      X += s * xi;
+      lambda = std::max(lambda + dl, 0.5 * lambda);
+      ga = gauge(A, X, false), gb = gauge(B, X, false);
+      return X.allFinite() && ga.grad.squaredNorm() > 0 && gb.grad.squaredNorm() > 0;
+    }
+    // Backtracking on the merit keeps a far-off start from wandering away.
     double scale = 1.0;
-    Gauge na, nb;
-    double nl = lambda;
-    Eigen::Vector4d nr;
     for (int bt = 0; bt < 12; ++bt) {
-      nl = lambda + scale * dl;
-      if (nl <= 0) nl = 0.5 * lambda;
-      const Vec3 nx = X + scale * dx;
-      na = gauge(A, nx, true), nb = gauge(B, nx, true);
-      nr = residual(na, nb, nl);
-      if (nr.squaredNorm() <= r.squaredNorm() || bt == 11) {
-        X = nx;
+      const double nl = std::max(lambda + scale * dl, 0.5 * lambda);
+      const Vec3 nx = X + scale * s * xi;
+      Gauge na = gauge(A, nx, true), nb = gauge(B, nx, true);
+      const double nm = merit(na, nb, nl);
+      if (nm <= m || bt == 11) {
+        X = nx, lambda = nl, ga = na, gb = nb, m = nm;
         break;
       }
       scale *= 0.5;
     }
-    lambda = nl;
-    ga = na, gb = nb, r = nr;
-    if (scale * dx.norm() < 1e-11 * size && std::abs(r[3]) < 1e-11) {
-      converged = true;
-      break;
-    }
   }
-  return converged && X.allFinite() && lambda > 0 && ga.grad.squaredNorm() > 0 && gb.grad.squaredNorm() > 0;
+  return false;
 }
 
 }  // namespace
 
 SqResult superquadric_plane(const SqBody& a, const Vec3& origin, const Vec3& normal, ContactGeometry& g) {
+  if ((a.centre - origin).dot(normal) >= a.bound) return SqResult::Apart;
   const Vec3 s = a.centre + a.rotation * superquadric_support(a.half_axes, a.n, a.rotation.transpose() * (-normal));
   const double depth = -(s - origin).dot(normal);
   if (depth <= 0) return SqResult::Apart;
@@ -244,12 +256,14 @@ SqResult superquadric_cylinder_side(const SqBody& a, const Vec3& origin, const V
     return Vec3(q - q.dot(axis) * axis);
   };
   Vec3 rad = radial_of(a.centre);
+  if (rad.norm() + a.bound <= radius) return SqResult::Apart;
   if (rad.squaredNorm() == 0) rad = axis.unitOrthogonal();
   Vec3 e = rad.normalized(), s = a.centre;
   for (int it = 0; it < 8; ++it) {
     s = a.centre + a.rotation * superquadric_support(a.half_axes, a.n, a.rotation.transpose() * e);
     const Vec3 next = radial_of(s).normalized();
-    const bool done = (next - e).squaredNorm() < 1e-24;
+    // A direction error eps changes the depth by ~eps^2 R: 1e-6 is far below round-off.
+    const bool done = (next - e).squaredNorm() < 1e-12;
     e = next;
     if (done) break;
   }
@@ -319,7 +333,7 @@ SqResult superquadric_triangle(const SqBody& a, const Vec3& p0, const Vec3& p1, 
   const Gauge q = gauge(a, best_point, false);
   if (q.grad.squaredNorm() == 0) return SqResult::Failed;
   const Vec3 out = q.grad.normalized();
-  const double depth = exit_distance(a, best_point, out);
+  const double depth = exit_distance(a, best_point, out, q.g, q.grad);
   g.normal = -out;
   g.overlap = depth;
   g.point = best_point + 0.5 * depth * out;

@@ -37,9 +37,18 @@ void World::compute_pair_contacts(double dt_history) {
       if (sphere_i && pr.shape[j] == ShapeKind::Sphere) {
         touching = sphere_sphere(xi, ri, s.x[j], pr.bound_radius[j], g);
       } else {
-        const SqResult res = superquadric_pair(body_i, superquadric_body(particles_, j), pair_warm_[k], g);
-        failures += (res == SqResult::Failed);
-        touching = res == SqResult::Touching;
+        SuperquadricWarmStart& warm = pair_warm_[k];
+        if (warm.slack > 0) {  // known to be apart: skip the solve while the margin lasts
+          warm.slack -= separation_loss(vi, wi, ri, s.v[j], s.omega[j], pr.bound_radius[j],
+                                        std::min(pr.half_axes[i].minCoeff(), pr.half_axes[j].minCoeff()), settings_.dt);
+        }
+        if (warm.slack > 0) {
+          touching = false;
+        } else {
+          const SqResult res = superquadric_pair(body_i, superquadric_body(particles_, j), warm, g);
+          failures += (res == SqResult::Failed);
+          touching = res == SqResult::Touching;
+        }
       }
       if (!touching) {
         // A contact that has just opened releases its tangential spring: that energy is lost.

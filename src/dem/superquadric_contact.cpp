@@ -13,21 +13,28 @@ constexpr int kLineIterations = 30;
 
 double sign(double v) { return v < 0 ? -1.0 : 1.0; }
 
-// Solves G(x0 + t dir) = 1 for t >= 0 where G(x0) = g0 < 1 with gradient grad0 there (dir a unit
-// vector). The first-order guess starts Newton close (G is nearly linear over a small overlap);
-// G is convex along the line, so Newton overshoots at most once; a bracket guards it.
-double exit_distance(const SqBody& b, const Vec3& x0, const Vec3& dir, double g0, const Vec3& grad0) {
+// Solves G(x0 + t dir) = 1 for t >= 0 where G(x0) = g0 < 1, with gradient grad0 and curvature
+// curv = dir.H.dir there (dir a unit vector). The second-order guess starts Newton within
+// ~(overlap / size)^3 of the root, so one correction is usually all it takes; G is convex along
+// the line, so Newton overshoots at most once; a bracket guards it.
+double exit_distance(const SqBody& b, const Vec3& x0, const Vec3& dir, double g0, const Vec3& grad0,
+                     double curv = 0.0) {
   double lo = 0, hi = 4.0 * b.bound + (x0 - b.centre).norm();
-  const double slope = grad0.dot(dir);
-  double t = slope > 0 ? std::min((1.0 - g0) / slope, hi) : 0.0;
+  const double slope = grad0.dot(dir), rise = 1.0 - g0;
+  double t = 0.0;
+  if (slope > 0) t = std::min(2.0 * rise / (slope + std::sqrt(slope * slope + 2.0 * std::max(curv, 0.0) * rise)), hi);
   for (int it = 0; it < kLineIterations; ++it) {
     const Gauge q = gauge(b, x0 + t * dir, false);
     const double f = q.g - 1.0;
+    if (f == 0.0) return t;
     if (f < 0) lo = t; else hi = t;
     const double df = q.grad.dot(dir);
-    double next = (df > 0) ? t - f / df : 0.5 * (lo + hi);
-    if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-    if (std::abs(next - t) < 1e-11 * b.bound) return next;
+    double next = df > 0 ? t - f / df : 0.5 * (lo + hi);
+    const bool newton = df > 0 && next >= lo && next <= hi;
+    if (!newton) next = 0.5 * (lo + hi);
+    // Newton's error after a correction dt is ~ dt^2 curvature: negligible once dt is small.
+    if (newton && (std::abs(next - t) < 1e-11 * b.bound || std::abs(next - t) < 1e-4 * next)) return next;
+    if (hi - lo < 1e-13 * b.bound) return 0.5 * (lo + hi);
     t = next;
   }
   return t;
@@ -49,23 +56,16 @@ Gauge gauge(const SqBody& b, const Vec3& x, bool with_hessian) {
   }
   const Vec3 y = b.rotation.transpose() * d;
   const double n = b.n;
-  // u_i^n for the three axes in one vectorised log/exp (the fourth lane is padding).
-  const Eigen::Array4d u(std::abs(y.x()) / b.half_axes.x(), std::abs(y.y()) / b.half_axes.y(),
-                         std::abs(y.z()) / b.half_axes.z(), 1.0);
-  const Eigen::Array4d pw = (n * u.log()).exp();
-  Vec3 p, q, s, dF;
+  // Per axis u = |y|/a, q = u^(n-1) = exp((n-1) ln u), p = u^n = q u: one log and one exp
+  // (glibc's scalar ones, ~8 ns together here, beat Eigen's vectorised array versions 3:1).
+  Vec3 q, u, dF;
   double F = 0;
   for (int i = 0; i < 3; ++i) {
-    if (u[i] > 0) {
-      p[i] = pw[i];        // u^n
-      q[i] = p[i] / u[i];  // u^(n-1)
-      s[i] = q[i] / u[i];  // u^(n-2)
-    } else {
-      p[i] = q[i] = 0;
-      s[i] = (n == 2.0) ? 1.0 : 0.0;
-    }
-    F += p[i];
-    dF[i] = n * sign(y[i]) * q[i] / b.half_axes[i];
+    const double ia = 1.0 / b.half_axes[i];
+    u[i] = std::abs(y[i]) * ia;
+    q[i] = u[i] > 0 ? std::exp((n - 1.0) * std::log(u[i])) : 0.0;
+    F += q[i] * u[i];
+    dF[i] = n * sign(y[i]) * q[i] * ia;
   }
   if (F <= 0) return out;
   out.g = std::exp(std::log(F) / n);
@@ -74,7 +74,10 @@ Gauge gauge(const SqBody& b, const Vec3& x, bool with_hessian) {
   out.grad = b.rotation * grad_body;
   if (with_hessian) {
     Mat3 H = (1.0 / n - 1.0) / F * (dF * dF.transpose());
-    for (int i = 0; i < 3; ++i) H(i, i) += n * (n - 1.0) * s[i] / (b.half_axes[i] * b.half_axes[i]);
+    for (int i = 0; i < 3; ++i) {
+      const double s = u[i] > 0 ? q[i] / u[i] : (n == 2.0 ? 1.0 : 0.0);  // u^(n-2)
+      H(i, i) += n * (n - 1.0) * s / (b.half_axes[i] * b.half_axes[i]);
+    }
     out.hess = b.rotation * (k * H) * b.rotation.transpose();
   }
   return out;
@@ -147,7 +150,7 @@ SqResult superquadric_pair(const SqBody& A, const SqBody& B, SuperquadricWarmSta
     // by ~1e-5 rad). Grains move ~1e-3 of their size per step, so a warm solve usually ends after
     // its first step, and the next step's solve refines it: the error does not accumulate.
     if ((X - A.centre).norm() < reach && (X - B.centre).norm() < reach)
-      converged = solve_midway(A, B, X, lambda, ga, gb, 3e-3);
+      converged = solve_midway(A, B, X, lambda, ga, gb, 1e-3);
   }
   if (!converged) {  // cold start on the line of centres, split in the ratio of the bounding radii
     X = A.centre + d * (A.bound / reach);
@@ -163,12 +166,13 @@ SqResult superquadric_pair(const SqBody& A, const SqBody& B, SuperquadricWarmSta
   warm.lambda = lambda;
   warm.valid = true;
   const double level = 0.5 * (ga.g + gb.g);
+  warm.slack = std::max(level - 1.0, 0.0);
   if (level >= 1.0) return SqResult::Apart;
 
   // Common normal (from B into A), then the two surface points on the normal line through X.
   const Vec3 n = (gb.grad.normalized() - ga.grad.normalized()).normalized();
-  const double ta = exit_distance(A, X, -n, ga.g, ga.grad);
-  const double tb = exit_distance(B, X, n, gb.g, gb.grad);
+  const double ta = exit_distance(A, X, -n, ga.g, ga.grad, n.dot(ga.hess * n));
+  const double tb = exit_distance(B, X, n, gb.g, gb.grad, n.dot(gb.hess * n));
   g.normal = n;
   g.overlap = ta + tb;
   g.point = X + 0.5 * (tb - ta) * n;
@@ -210,10 +214,13 @@ bool solve_midway(const SqBody& A, const SqBody& B, Vec3& X, double& lambda, Gau
     // Quadratic convergence: after a step of relative size |xi| the error is ~|xi|^2. Once the
     // step is below `accept` the stepped point is the answer; only its gauge values and
     // gradients are still needed.
+    // The values and gradients there follow from the Taylor expansion to the same accuracy.
     if (len < accept) {
-      X += s * xi;
+      const Vec3 dX = s * xi;
+      X += dX;
       lambda = std::max(lambda + dl, 0.5 * lambda);
-      ga = gauge(A, X, false), gb = gauge(B, X, false);
+      ga.g += ga.grad.dot(dX), gb.g += gb.grad.dot(dX);
+      ga.grad += ga.hess * dX, gb.grad += gb.hess * dX;
       return X.allFinite() && ga.grad.squaredNorm() > 0 && gb.grad.squaredNorm() > 0;
     }
     // Backtracking on the merit keeps a far-off start from wandering away.

@@ -6,6 +6,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "dem/superquadric_contact.hpp"
 #include "io/settled_bed.hpp"
 #include "io/stl_reader.hpp"
 #include "scenario/input_error.hpp"
@@ -33,19 +34,41 @@ std::string vec_text(const Vec3& v) {
   return o.str();
 }
 
+// How deep grain i cuts into wall w (<= 0 when clear), with the grain's true shape.
+double wall_overlap(const dem::Particles& p, std::size_t i, const dem::Wall& w) {
+  const double r = p.props.bound_radius[i];
+  const double c = dem::wall_clearance(w, p.state.x[i], 2 * r);
+  if (p.props.shape[i] == dem::ShapeKind::Sphere || c >= r || w.kind == dem::WallKind::Mesh) return r - c;
+  const dem::SqBody b = dem::superquadric_body(p, i);
+  dem::ContactGeometry g;
+  double depth = 0;
+  auto take = [&](dem::SqResult res) { if (res == dem::SqResult::Touching) depth = std::max(depth, g.overlap); };
+  if (w.kind == dem::WallKind::Plane) {
+    take(dem::superquadric_plane(b, w.pose.origin, w.direction_to_world(w.plane.normal), g));
+  } else {
+    const Vec3 axis = w.direction_to_world(Vec3::UnitZ());
+    const double hl = 0.5 * w.cylinder.length;
+    take(dem::superquadric_cylinder_side(b, w.pose.origin, axis, w.cylinder.radius, hl, g));
+    if (w.cylinder.capped)
+      for (int side : {-1, 1}) take(dem::superquadric_cylinder_cap(b, w.pose.origin, axis, w.cylinder.radius, hl, side, g));
+  }
+  return depth;
+}
+
 // Every grain must start inside its walls and clear of them; grains of a settled bed may keep
-// the small overlaps of their resting contacts (`tolerance`, a fraction of the radius).
+// the small overlaps of their resting contacts (`tolerance`, a fraction of the bounding radius).
 void check_inside(const Scenario& s, const dem::Particles& p, const std::vector<dem::Wall>& walls,
                   const std::string& what, double tolerance = 0.0) {
   for (std::size_t i = 0; i < p.size(); ++i) {
     const double r = p.props.bound_radius[i];
     for (const dem::Wall& w : walls) {
-      const double c = dem::wall_clearance(w, p.state.x[i], 2 * r);
-      if (c >= r * (1.0 - tolerance)) continue;
+      const double centre = dem::wall_clearance(w, p.state.x[i], 2 * r);
+      const double overlap = wall_overlap(p, i, w);
+      if (centre >= 0 && overlap <= tolerance * r) continue;
       std::ostringstream o;
       o << s.file << ": " << what << " " << p.props.id[i] << " at " << vec_text(p.state.x[i]) << " m "
-        << (c < 0 ? "is outside" : "overlaps") << " wall '" << w.name << "' (clearance " << c
-        << " m, radius " << r << " m)";
+        << (centre < 0 ? "is outside" : "overlaps") << " wall '" << w.name << "' (overlap " << overlap
+        << " m, bounding radius " << r << " m)";
       throw InputError(o.str());
     }
   }

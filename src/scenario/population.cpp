@@ -41,6 +41,13 @@ Grain draw(const PopulationDef& d, Random& rng) {
     g.volume = dem::superquadric_mass(g.half_axes, g.n, 1.0).volume;
     g.q = rng.rotation();
     g.radius = g.bound;
+    if (d.spheres_of_equal_volume) {
+      g.shape = dem::ShapeKind::Sphere;
+      g.radius = g.bound = std::cbrt(3.0 * g.volume / (4.0 * kPi));
+      g.half_axes = Vec3::Constant(g.radius);
+      g.n = 2;
+      g.q = Quat::Identity();
+    }
   }
   return g;
 }

@@ -117,6 +117,7 @@ PopulationDef read_population(TableReader& t, const std::string& file) {
     p.blockiness_min = t.number("blockiness_min", dim::kNone, p.blockiness_min, Bounds::closed(2, 50));
     p.blockiness_max = t.number("blockiness_max", dim::kNone, p.blockiness_max, Bounds::closed(2, 50));
     if (p.blockiness_max < p.blockiness_min) t.fail("blockiness_max", "must be >= blockiness_min");
+    p.spheres_of_equal_volume = t.boolean("spheres_of_equal_volume", false);
   }
   if (t.has("region_min") || t.has("region_max")) {
     p.region_min = t.vec3("region_min", dim::kLength, std::nullopt);

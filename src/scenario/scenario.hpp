@@ -44,6 +44,9 @@ struct PopulationDef {  // a generated bed, [particles]
   bool major_axis_is_full_length = true;  // true: the range is 2a; false: it is a
   double aspect_min = 0.8, aspect_max = 1.0;
   double blockiness_min = 2.5, blockiness_max = 5.0;
+  // Draw the super-quadric population but make each grain a sphere of the same volume (the
+  // shape knob of the speed-accuracy study: same sizes, same random stream).
+  bool spheres_of_equal_volume = false;
   double density = 1600;
   std::uint64_t seed = 1;
   std::optional<Vec3> region_min, region_max;  // fill box (default: inside the container)

@@ -14,9 +14,13 @@ inline void sin_cos(double x, double& s, double& c) {
     s = std::sin(x), c = std::cos(x);
     return;
   }
+  // Horner form with constant reciprocals (a division by a constant is not folded into a
+  // multiplication without -ffast-math).
+  constexpr double k6 = 1.0 / 6, k20 = 1.0 / 20, k42 = 1.0 / 42, k72 = 1.0 / 72;
+  constexpr double k2 = 0.5, k12 = 1.0 / 12, k30 = 1.0 / 30, k56 = 1.0 / 56, k90 = 1.0 / 90;
   const double x2 = x * x;
-  s = x * (1 - x2 / 6 * (1 - x2 / 20 * (1 - x2 / 42 * (1 - x2 / 72))));
-  c = 1 - x2 / 2 * (1 - x2 / 12 * (1 - x2 / 30 * (1 - x2 / 56 * (1 - x2 / 90))));
+  s = x * (1 - x2 * k6 * (1 - x2 * k20 * (1 - x2 * k42 * (1 - x2 * k72))));
+  c = 1 - x2 * k2 * (1 - x2 * k12 * (1 - x2 * k30 * (1 - x2 * k56 * (1 - x2 * k90))));
 }
 
 // Rotation about body axis k by the angle that axis's angular velocity sweeps in h: the

@@ -41,7 +41,9 @@ inline bool sphere_cylinder_side(const Vec3& x, double r, const Vec3& origin, co
   if (std::abs(z) > half_length) return false;
   const Vec3 radial = p - z * axis;
   const double rho = radial.norm();
-  if (rho + r <= radius || rho == 0.0) return false;
+  // The wall is the inside of a shell of no thickness: a grain whose centre is outside it (one
+  // that left an open tube past its rim) does not touch it.
+  if (rho + r <= radius || rho == 0.0 || rho >= radius) return false;
   const Vec3 out = radial / rho;
   g.normal = -out;
   g.overlap = rho + r - radius;
@@ -56,7 +58,7 @@ inline bool sphere_cylinder_cap(const Vec3& x, double r, const Vec3& origin, con
   const Vec3 p = x - origin;
   const double z = p.dot(axis);
   const double gap = half_length - side * z;
-  if (gap >= r) return false;
+  if (gap >= r || gap <= 0) return false;  // centre beyond the cap: outside the container
   if ((p - z * axis).squaredNorm() > radius * radius) return false;
   g.normal = -side * axis;
   g.overlap = r - gap;

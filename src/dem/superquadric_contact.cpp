@@ -263,7 +263,9 @@ SqResult superquadric_cylinder_side(const SqBody& a, const Vec3& origin, const V
     return Vec3(q - q.dot(axis) * axis);
   };
   Vec3 rad = radial_of(a.centre);
-  if (rad.norm() + a.bound <= radius) return SqResult::Apart;
+  // A grain whose centre is outside the shell (one that left an open tube past its rim) does
+  // not touch its inside.
+  if (rad.norm() + a.bound <= radius || rad.norm() >= radius) return SqResult::Apart;
   if (rad.squaredNorm() == 0) rad = axis.unitOrthogonal();
   Vec3 e = rad.normalized(), s = a.centre;
   for (int it = 0; it < 8; ++it) {
@@ -286,6 +288,7 @@ SqResult superquadric_cylinder_side(const SqBody& a, const Vec3& origin, const V
 SqResult superquadric_cylinder_cap(const SqBody& a, const Vec3& origin, const Vec3& axis, double radius,
                                    double half_length, int side, ContactGeometry& g) {
   const Vec3 n = -side * axis;  // from the cap into the grain
+  if ((a.centre - origin).dot(axis) * side >= half_length) return SqResult::Apart;  // centre beyond the cap
   const SqResult r = superquadric_plane(a, origin + side * half_length * axis, n, g);
   if (r != SqResult::Touching) return r;
   const Vec3 q = g.point - origin;

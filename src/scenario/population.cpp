@@ -106,6 +106,7 @@ dem::Particles generate_population(const PopulationDef& def, const std::vector<d
     }
   }
 
+  if (grains.empty()) return dem::Particles{};
   double rmax = 0;
   for (const Grain& g : grains) rmax = std::max(rmax, g.bound);
   const double spacing = 2.02 * rmax;

@@ -19,14 +19,14 @@ struct ContactResult {
 //  v_end, the velocity predicted at t(n+1) = v(n+1/2) + dt/2 a(n), drives the dashpots. Using
 //  the half-step velocity there would lag the damping by half a step: a first-order error in the
 //  restitution and in the energy ledger; the prediction makes both second order.
-// xi: the pair's tangential spring (in/out).
+// damping: the pair's C_n (normal_damping); xi: the pair's tangential spring (in/out).
 inline ContactResult contact_force(const ContactLaw& law, const ContactGeometry& g,
-                                   const Vec3& v_half, const Vec3& v_end, double m_eff, double dt,
+                                   const Vec3& v_half, const Vec3& v_end, double damping, double dt,
                                    Vec3& xi) {
   const double vn_end = v_end.dot(g.normal);
   const Vec3 vt_half = v_half - v_half.dot(g.normal) * g.normal;
   const Vec3 vt_end = v_end - vn_end * g.normal;
-  const NormalForce fn = normal_force(law, g.overlap, vn_end, m_eff, dt);
+  const NormalForce fn = normal_force(law, g.overlap, vn_end, damping, dt);
   rotate_into_tangent_plane(xi, g.normal);
   const TangentialForce ft = tangential_force(law, xi, vt_half, vt_end, fn.force, fn.damping, dt);
   ContactResult r;

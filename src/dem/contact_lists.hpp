@@ -11,6 +11,7 @@ namespace drumroll::dem {
 struct ContactHistory {
   Vec3 xi = Vec3::Zero();  // tangential spring displacement of i relative to its partner [m]
   double overlap = 0.0;    // overlap at the last force evaluation, 0 if apart [m]
+  double damping = 0.0;    // C_n of the pair, set when the contact starts [N s/m]
 };
 
 // What a particle-particle entry (i, j) contributed this step to its partner j, read back by the

@@ -17,11 +17,17 @@ struct NormalForce {
   double dashpot_energy = 0.0;  // energy the dashpot removed over the step [J]
 };
 
-// v_n: normal relative velocity (v_i - v_partner) . n, negative while approaching [m/s].
-inline NormalForce normal_force(const ContactLaw& law, double overlap, double v_n, double m_eff,
+// C_n of a pair of effective mass m*, constant over the contact (the contact caches it).
+inline double normal_damping(const ContactLaw& law, double m_eff) {
+  return 2.0 * law.damping_ratio * std::sqrt(m_eff * law.k_n);
+}
+
+// v_n: normal relative velocity (v_i - v_partner) . n, negative while approaching [m/s];
+// damping: C_n [N s/m].
+inline NormalForce normal_force(const ContactLaw& law, double overlap, double v_n, double damping,
                                 double dt) {
   NormalForce out;
-  out.damping = 2.0 * law.damping_ratio * std::sqrt(m_eff * law.k_n);
+  out.damping = damping;
   const double spring = law.k_n * overlap;
   double dashpot = -out.damping * v_n;
   if (law.clip_attractive && spring + dashpot < 0.0) dashpot = -spring;

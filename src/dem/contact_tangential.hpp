@@ -28,9 +28,13 @@ struct TangentialForce {
 inline void rotate_into_tangent_plane(Vec3& xi, const Vec3& n) {
   const double before = xi.squaredNorm();
   if (before == 0.0) return;
-  xi -= xi.dot(n) * n;
-  const double after = xi.squaredNorm();
-  if (after > 0.0) xi *= std::sqrt(before / after);
+  const double along = xi.dot(n);
+  xi -= along * n;
+  // Rescale by 1/sqrt(1 - e), e = along^2 / before: the normal turns little in one step, so e is
+  // tiny and the series 1 + e/2 + 3e^2/8 is exact to round-off; otherwise take the square root.
+  const double e = along * along / before;
+  if (e < 1e-5) xi *= 1.0 + e * (0.5 + 0.375 * e);
+  else if (e < 1.0) xi *= 1.0 / std::sqrt(1.0 - e);
 }
 
 // vt_half: tangential relative velocity at t(n+1/2), integrated into the spring; vt_end: at

@@ -60,6 +60,7 @@ void mesh_contacts(const Wall& w, double r, const WallCandidate* cand, ContactHi
     }
     if (best >= 0) {
       history[best].xi = history[q].xi;
+      history[best].damping = history[q].damping;
       history[q] = ContactHistory{};
     }
   }

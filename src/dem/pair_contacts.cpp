@@ -62,8 +62,8 @@ void World::compute_pair_contacts(double dt_history) {
       const Vec3 arm_i = g.point - xi, arm_j = g.point - s.x[j];
       const Vec3 v_half = vi + wi.cross(arm_i) - s.v[j] - s.omega[j].cross(arm_j);
       const Vec3 v_end = vi_end + wi_end.cross(arm_i) - s.v_end[j] - s.omega_end[j].cross(arm_j);
-      const double m_eff = 1.0 / (inv_mi + pr.inv_mass[j]);
-      const ContactResult c = contact_force(law, g, v_half, v_end, m_eff, dt_history, hist.xi);
+      if (hist.damping == 0.0) hist.damping = normal_damping(law, 1.0 / (inv_mi + pr.inv_mass[j]));
+      const ContactResult c = contact_force(law, g, v_half, v_end, hist.damping, dt_history, hist.xi);
       hist.overlap = g.overlap;
       f += c.force;
       torque += arm_i.cross(c.force);

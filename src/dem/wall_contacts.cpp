@@ -121,7 +121,8 @@ void World::wall_contacts_of(std::size_t i, double dt_history, Vec3& f, Vec3& to
     const Vec3 vwall = w.velocity_at(g.point);
     const Vec3 vrel_half = s.v[i] + s.omega[i].cross(arm) - vwall;
     const Vec3 vrel_end = v_end + w_end.cross(arm) - vwall;
-    const ContactResult c = contact_force(pw_law_, g, vrel_half, vrel_end, m, dt_history, h.xi);
+    if (h.damping == 0.0) h.damping = normal_damping(pw_law_, m);
+    const ContactResult c = contact_force(pw_law_, g, vrel_half, vrel_end, h.damping, dt_history, h.xi);
     h.overlap = g.overlap;
     f += c.force;
     torque += arm.cross(c.force);

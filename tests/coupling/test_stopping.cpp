@@ -8,7 +8,6 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "coupling/stop_scene.hpp"
 #include "run/run.hpp"
 #include "scenario/scenario.hpp"
 
@@ -16,21 +15,25 @@ using namespace drumroll;
 namespace fs = std::filesystem;
 
 namespace {
-nlohmann::json run(const std::string& toml, const std::string& name, const std::vector<Override>& o = {}) {
+// From validation/stopping_seeds.md (seeds 4-7).
+constexpr double kLightMean = 0.1035, kLightSpread = 0.0014;
+constexpr double kHeavyMean = 0.0480, kHeavySpread = 0.0026;
+
+nlohmann::json run(const std::string& name, const std::vector<Override>& o) {
   const std::string dir = (fs::temp_directory_path() / ("drumroll_stop_" + name)).string();
   fs::remove_all(dir);
   RunOptions opt;
   opt.out_dir = dir, opt.quiet = true;
-  run_scenario(parse_scenario(toml, name + ".toml", o), opt);
+  run_scenario(load_scenario(std::string(DRUMROLL_SOURCE_DIR) + "/scenarios/stop_regression.toml", o), opt);
   std::ifstream in(dir + "/summary.json");
   return nlohmann::json::parse(in);
 }
 }  // namespace
 
 TEST_CASE("a filled container stops on the floor, sooner with more fill; an empty one does not", "[coupling][long]") {
-  const auto light = run(test::stop_scene(1200, 4), "light");
-  const auto heavy = run(test::stop_scene(2400, 4), "heavy");
-  const auto empty = run(test::stop_scene(0, 4, 3.0), "empty");
+  const auto light = run("light", {{"particles.count", "1200"}});
+  const auto heavy = run("heavy", {{"particles.count", "2400"}});
+  const auto empty = run("empty", {{"particles.count", "0"}, {"simulation.t_end", "3.0"}});
   REQUIRE_FALSE(light["stopping_distance_m"].is_null());
   REQUIRE_FALSE(heavy["stopping_distance_m"].is_null());
   const double dl = light["stopping_distance_m"], dh = heavy["stopping_distance_m"];

@@ -103,8 +103,31 @@ TriangleMesh TriangleMesh::from_triangles(const std::vector<std::array<Vec3, 3>>
     m.vertex_edges[fill[edge_vertices[e].second]++] = static_cast<std::int32_t>(e);
   }
   for (const Vec3& p : m.vertices) m.max_radius_ = std::max(m.max_radius_, p.norm());
+  m.closed_ = std::all_of(m.edge_tris.begin(), m.edge_tris.end(), [](const auto& e) { return e[1] >= 0; });
   m.build_grid(0.0);
   return m;
+}
+
+bool TriangleMesh::inside(const Vec3& p) const {
+  // Count crossings of a ray in a direction unlikely to graze edges or vertices
+  // (Moeller & Trumbore 1997 ray-triangle test).
+  const Vec3 d = Vec3(0.5773, 0.6547, 0.4880).normalized();
+  int crossings = 0;
+  for (std::size_t t = 0; t < tri_vertices.size(); ++t) {
+    const Vec3 a = vertex(static_cast<int>(t), 0), e1 = vertex(static_cast<int>(t), 1) - a,
+               e2 = vertex(static_cast<int>(t), 2) - a;
+    const Vec3 h = d.cross(e2);
+    const double det = e1.dot(h);
+    if (std::abs(det) < 1e-300) continue;
+    const Vec3 s = p - a;
+    const double u = s.dot(h) / det;
+    if (u < 0 || u > 1) continue;
+    const Vec3 q = s.cross(e1);
+    const double v = d.dot(q) / det;
+    if (v < 0 || u + v > 1) continue;
+    if (e2.dot(q) / det > 0) ++crossings;
+  }
+  return crossings % 2 == 1;
 }
 
 void TriangleMesh::build_grid(double typical_cutoff) {

@@ -32,6 +32,11 @@ class TriangleMesh {
   const Vec3& vertex(int tri, int k) const { return vertices[tri_vertices[tri][k]]; }
   double max_vertex_distance() const { return max_radius_; }
 
+  // Closed: every edge is shared by two triangles. Then inside() is meaningful.
+  bool closed() const { return closed_; }
+  // Point-in-mesh by ray parity (closed meshes; wall frame).
+  bool inside(const Vec3& p) const;
+
   // Triangles whose distance to p may be below `cutoff` (a superset; exact test by the caller).
   void query(const Vec3& p, double cutoff, std::vector<std::int32_t>& out) const;
   // Prepares the query grid for cutoffs up to about `typical_cutoff`.
@@ -51,6 +56,7 @@ class TriangleMesh {
   Eigen::Vector3i grid_dims_ = Eigen::Vector3i::Ones();
   std::vector<std::int32_t> grid_start_, grid_tris_;
   double max_radius_ = 0.0;
+  bool closed_ = false;
 };
 
 }  // namespace drumroll::dem

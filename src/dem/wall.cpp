@@ -53,6 +53,7 @@ double wall_clearance(const Wall& w, const Vec3& p, double cap) {
     const ClosestPoint cp = closest_point_on_triangle(l, w.mesh->vertex(t, 0), w.mesh->vertex(t, 1), w.mesh->vertex(t, 2));
     best = std::min(best, (cp.point - l).norm());
   }
+  if (w.mesh->closed() && !w.mesh->inside(l)) return -best;  // outside a closed mesh
   return best;
 }
 

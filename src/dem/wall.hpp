@@ -101,8 +101,8 @@ struct GapKeyFrame {
 };
 
 // Signed clearance of a point from a wall: distance to the surface, negative on the wrong side
-// (behind a plane, outside a cylinder). Meshes have no inside: their clearance is the distance,
-// searched only up to `cap` (returned when nothing is closer).
+// (behind a plane, outside a cylinder or a closed mesh). For a mesh the distance is searched only
+// up to `cap` (returned when nothing is closer).
 double wall_clearance(const Wall& w, const Vec3& world_point, double cap = HUGE_VAL);
 
 Wall make_plane_wall(const Vec3& point, const Vec3& normal);

@@ -55,7 +55,7 @@ TEST_CASE("a mesh floor gives the analytic plane's bounce on faces, shared edges
   const Wall plane = make_plane_wall(Vec3::Zero(), Vec3::UnitY());
   const Wall mesh = make_mesh_wall(floor_mesh(0.01, 4));
   // On a face, on an edge shared by two triangles (the diagonal), on a vertex shared by six.
-  for (const Vec3 at : {Vec3(0.0011, 0, 0.0003), Vec3(0.001, 0, 0.001), Vec3(0.0025, 0, 0.0025)}) {
+  for (const Vec3& at : {Vec3(0.0011, 0, 0.0003), Vec3(0.001, 0, 0.001), Vec3(0.0025, 0, 0.0025)}) {
     const Vec3 start = at + Vec3(0, 0.7e-3, 0);
     const Final a = drop(plane, start, Vec3(0, -0.3, 0), 0.002);
     const Final b = drop(mesh, start, Vec3(0, -0.3, 0), 0.002);
@@ -78,7 +78,7 @@ TEST_CASE("a grain rolling over many triangles keeps its tangential spring", "[d
 
 TEST_CASE("the inside of an analytic cylinder and its caps bounce grains back", "[dem]") {
   const ContactLaw l = law();
-  for (const Vec3 v : {Vec3(0.2, 0, 0), Vec3(0, 0, 0.2)}) {
+  for (const Vec3& v : {Vec3(0.2, 0, 0), Vec3(0, 0, 0.2)}) {
     Particles p;
     SphereSpec s;
     s.radius = 0.6e-3, s.density = 1600, s.position = Vec3(0.008, 0, 0.008), s.velocity = v;

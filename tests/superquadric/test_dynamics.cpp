@@ -133,3 +133,29 @@ capped = false
   CHECK(worst < 0.01);
   CHECK(w.contact_failures() == 0);
 }
+
+TEST_CASE("a super-quadric bounces off a mesh floor as off the analytic plane", "[superquadric]") {
+  // Two triangles tile the floor; the grain lands on their shared diagonal.
+  std::vector<std::array<Vec3, 3>> soup = {{Vec3(-0.01, 0, -0.01), Vec3(-0.01, 0, 0.01), Vec3(0.01, 0, 0.01)},
+                                           {Vec3(-0.01, 0, -0.01), Vec3(0.01, 0, 0.01), Vec3(0.01, 0, -0.01)}};
+  auto mesh = std::make_shared<TriangleMesh>(TriangleMesh::from_triangles(soup, 1e-12));
+  auto drop = [&](const Wall& floor) {
+    Particles p;
+    SuperquadricSpec s;
+    s.half_axes = Vec3(0.7e-3, 0.5e-3, 0.4e-3), s.blockiness = 3.5, s.density = 1600;
+    s.position = Vec3(0.0002, 1.0e-3, 0.0002), s.velocity = Vec3(0.02, -0.2, 0);
+    s.orientation = Quat(Eigen::AngleAxisd(0.4, Vec3(1, 0.5, 0.2).normalized()));
+    p.add_superquadric(s);
+    WorldSettings ws;
+    ws.dt = 2e-6;
+    World w(std::move(p), {floor}, law(), law(), ws);
+    w.initialize();
+    for (int k = 0; k < 2000; ++k) w.step();  // 4 ms: the grain has hit the floor and rebounded
+    return std::pair{w.particles().state.v[0], w.particles().state.omega[0]};
+  };
+  const auto [va, wa] = drop(make_plane_wall(Vec3::Zero(), Vec3::UnitY()));
+  const auto [vb, wb] = drop(make_mesh_wall(mesh));
+  CHECK(va.y() > 0.0);  // it bounced
+  CHECK((vb - va).norm() < 1e-6 * va.norm());
+  CHECK((wb - wa).norm() < 1e-6 * wa.norm());
+}

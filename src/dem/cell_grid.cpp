@@ -18,6 +18,8 @@ void CellGrid::build(const std::vector<Vec3>& x, double min_cell, std::size_t ma
   while (cells_for(h_) > static_cast<double>(max_cells)) h_ *= 1.26;  // 1.26^3 ~ 2
   lo_ = lo;
   for (int k = 0; k < 3; ++k) dims_[k] = static_cast<int>(std::floor(extent[k] / h_)) + 1;
+  order_[0] = 0, order_[1] = 1, order_[2] = 2;
+  std::stable_sort(order_, order_ + 3, [&](int a, int b) { return dims_[a] < dims_[b]; });
 
   const std::size_t ncell = static_cast<std::size_t>(dims_.prod());
   start_.assign(ncell + 1, 0);

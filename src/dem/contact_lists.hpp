@@ -14,15 +14,6 @@ struct ContactHistory {
   double damping = 0.0;    // C_n of the pair, set when the contact starts [N s/m]
 };
 
-// What a particle-particle entry (i, j) contributed this step to its partner j, read back by the
-// per-particle gather (i adds its own share directly in the pair loop). One cache line.
-struct PartnerLoad {
-  Vec3 force = Vec3::Zero();   // on j [N]
-  Vec3 torque = Vec3::Zero();  // on j, about its centre [N m]
-  float e_normal = 0, e_tangential = 0, e_sliding = 0;  // j's half of the pair's losses [J]
-  float unused = 0;
-};
-
 struct WallCandidate {
   std::int32_t wall = 0;
   std::int32_t feature = 0;  // cylinder part, or triangle index of a mesh

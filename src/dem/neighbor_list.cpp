@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <stdexcept>
 #include <cmath>
 
 namespace drumroll::dem {
@@ -20,6 +21,18 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
   const double h = grid_.cell_size();
 
   start.assign(n + 1, 0);
+  // Slabs: layers across the major axis, grouped as thick as the longest reach (in cells).
+  int reach_max = 1;
+  for (std::int32_t i = 0; i < n; ++i)
+    reach_max = std::max(reach_max, static_cast<int>(std::ceil((bound_radius[i] + rmax + skin) / h)));
+  slab_start.clear();
+  int current = -1;
+  for (std::int32_t i = 0; i < n; ++i) {
+    const int slab = grid_.layer(grid_.coords_of(x[i])) / reach_max;
+    if (slab < current) throw std::logic_error("NeighborList::build: particles are not sorted by cell");
+    while (current < slab) slab_start.push_back(i), ++current;
+  }
+  slab_start.push_back(n);
   std::vector<std::vector<std::int32_t>> local;
   std::vector<std::int32_t> block_begin;
 #pragma omp parallel
@@ -61,14 +74,6 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
 #pragma omp parallel for schedule(static)
   for (int t = 0; t < nt; ++t)
     std::copy(local[t].begin(), local[t].end(), partner.begin() + start[block_begin[t]]);
-
-  // Transposed index, filled in entry order so each particle's incoming list is ascending.
-  in_start.assign(n + 1, 0);
-  for (std::int32_t j : partner) ++in_start[j + 1];
-  for (std::int32_t i = 0; i < n; ++i) in_start[i + 1] += in_start[i];
-  in_entry.resize(partner.size());
-  std::vector<std::int32_t> fill(in_start.begin(), in_start.end() - 1);
-  for (std::size_t k = 0; k < partner.size(); ++k) in_entry[fill[partner[k]]++] = static_cast<std::int32_t>(k);
 }
 
 double NeighborList::closing_bound(const std::vector<Vec3>& x) const {

@@ -1,9 +1,14 @@
 #pragma once
 // Verlet half list of particle pairs (i < j) whose bounding spheres come within `skin`, found in
 // O(N) with a cell grid, stored as CSR: the partners of i are partner[start[i] .. start[i+1]),
-// ascending. The transposed index (entries in which a particle is the partner) lets the force
-// gather run per particle, so forces are summed in a fixed order whatever the thread count.
-// The list stays valid while no two particles have closed their gap by more than the skin.
+// ascending. The list stays valid while no two particles have closed their gap by more than the
+// skin.
+//
+// Particles must be sorted by cell when the list is built (World does so). Then they fall into
+// contiguous slabs across the grid's longest axis, each as thick as the longest pair reach, and
+// every pair (i, j > i) has j in i's slab or the next: slabs of one parity can be processed in
+// parallel with each thread writing to both grains of its pairs, in an order that does not
+// depend on the thread count.
 #include <cstdint>
 #include <vector>
 
@@ -25,10 +30,9 @@ class NeighborList {
   // Entry index of pair (i, j), i < j, or -1.
   std::int64_t find(std::int32_t i, std::int32_t j) const;
 
-  std::vector<std::int32_t> start;     // N + 1
-  std::vector<std::int32_t> partner;   // j > i for each entry
-  std::vector<std::int32_t> in_start;  // N + 1
-  std::vector<std::int32_t> in_entry;  // entries where the particle is the partner, ascending
+  std::vector<std::int32_t> start;       // N + 1
+  std::vector<std::int32_t> partner;     // j > i for each entry
+  std::vector<std::int32_t> slab_start;  // particles of slab s: [slab_start[s], slab_start[s+1])
 
   const CellGrid& grid() const { return grid_; }
 

@@ -1,8 +1,7 @@
-// Particle-particle contacts, one pass over the neighbour-list entries, parallel over the lower
-// index i. Grain i's share (force, torque, half the losses) is summed in registers and written to
-// i directly; the partner's share goes into the entry's PartnerLoad, which the per-particle
-// gather adds afterwards in a fixed order. No location is written by two threads, so results do
-// not depend on the thread count.
+// Particle-particle contacts. Each entry (i, j > i) of the neighbour list is evaluated once and
+// its force, torques and losses are added to both grains directly. Slabs of one parity run in
+// parallel (see neighbor_list.hpp): no grain is written by two threads at once, and every
+// grain's contributions arrive in the same order whatever the thread count.
 #include "dem/contact_force.hpp"
 #include "dem/sphere_geometry.hpp"
 #include "dem/superquadric_contact.hpp"
@@ -17,68 +16,80 @@ void World::compute_pair_contacts(double dt_history) {
   const std::int64_t n = static_cast<std::int64_t>(particles_.size());
   const ContactLaw& law = pp_law_;
   const Vec3 gravity = settings_.gravity;
-  std::int64_t failures = 0;
 
-#pragma omp parallel for schedule(dynamic, 256) reduction(+ : failures)
+#pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
-    const bool sphere_i = pr.shape[i] == ShapeKind::Sphere;
-    const SqBody body_i = has_superquadrics_ ? superquadric_body(particles_, i) : SqBody{};
-    const Vec3 xi = s.x[i], vi = s.v[i], wi = s.omega[i];
-    const Vec3 vi_end = s.v_end[i], wi_end = s.omega_end[i];
-    const double ri = pr.bound_radius[i], inv_mi = pr.inv_mass[i];
-    Vec3 f = pr.mass[i] * gravity, torque = Vec3::Zero();
-    double en = 0, et = 0, es = 0;
-    for (std::int32_t k = nlist_.start[i]; k < nlist_.start[i + 1]; ++k) {
-      const std::int32_t j = nlist_.partner[k];
-      ContactHistory& hist = pair_history_[k];
-      PartnerLoad& load = partner_load_[k];
-      ContactGeometry g;
-      bool touching;
-      if (sphere_i && pr.shape[j] == ShapeKind::Sphere) {
-        touching = sphere_sphere(xi, ri, s.x[j], pr.bound_radius[j], g);
-      } else {
-        SuperquadricWarmStart& warm = pair_warm_[k];
-        if (warm.slack > 0) {  // known to be apart: skip the solve while the margin lasts
-          warm.slack -= separation_loss(vi, wi, ri, s.v[j], s.omega[j], pr.bound_radius[j],
-                                        std::min(pr.half_axes[i].minCoeff(), pr.half_axes[j].minCoeff()), settings_.dt);
+    s.f[i] = pr.mass[i] * gravity;
+    s.torque[i] = Vec3::Zero();
+  }
+
+  const std::int64_t slabs = static_cast<std::int64_t>(nlist_.slab_start.size()) - 1;
+  std::int64_t failures = 0;
+  for (int parity = 0; parity < 2; ++parity) {
+#pragma omp parallel for schedule(dynamic, 1) reduction(+ : failures)
+    for (std::int64_t slab = parity; slab < slabs; slab += 2) {
+      for (std::int64_t i = nlist_.slab_start[slab]; i < nlist_.slab_start[slab + 1]; ++i) {
+        const bool sphere_i = pr.shape[i] == ShapeKind::Sphere;
+        const SqBody body_i = has_superquadrics_ ? superquadric_body(particles_, i) : SqBody{};
+        const Vec3 xi = s.x[i], vi = s.v[i], wi = s.omega[i];
+        const Vec3 vi_end = s.v_end[i], wi_end = s.omega_end[i];
+        const double ri = pr.bound_radius[i], inv_mi = pr.inv_mass[i];
+        Vec3 f = Vec3::Zero(), torque = Vec3::Zero();
+        double en = 0, et = 0, es = 0;
+        for (std::int32_t k = nlist_.start[i]; k < nlist_.start[i + 1]; ++k) {
+          const std::int32_t j = nlist_.partner[k];
+          ContactHistory& hist = pair_history_[k];
+          ContactGeometry g;
+          bool touching;
+          if (sphere_i && pr.shape[j] == ShapeKind::Sphere) {
+            touching = sphere_sphere(xi, ri, s.x[j], pr.bound_radius[j], g);
+          } else {
+            SuperquadricWarmStart& warm = pair_warm_[k];
+            if (warm.slack > 0) {  // known to be apart: skip the solve while the margin lasts
+              warm.slack -= separation_loss(vi, wi, ri, s.v[j], s.omega[j], pr.bound_radius[j],
+                                            std::min(pr.half_axes[i].minCoeff(), pr.half_axes[j].minCoeff()), settings_.dt);
+            }
+            if (warm.slack > 0) {
+              touching = false;
+            } else {
+              const SqResult res = superquadric_pair(body_i, superquadric_body(particles_, j), warm, g);
+              failures += (res == SqResult::Failed);
+              touching = res == SqResult::Touching;
+            }
+          }
+          if (!touching) {
+            if (hist.overlap > 0 || hist.xi.squaredNorm() > 0) {
+              // A contact that has just opened releases its tangential spring: that energy is lost.
+              const double released = 0.5 * tangential_elastic_energy(law, hist.xi);
+              es += released;
+              diss[kSlidingPP][j] += released;
+              hist = ContactHistory{};
+            }
+            continue;
+          }
+          const Vec3 arm_i = g.point - xi, arm_j = g.point - s.x[j];
+          const Vec3 v_half = vi + wi.cross(arm_i) - s.v[j] - s.omega[j].cross(arm_j);
+          const Vec3 v_end = vi_end + wi_end.cross(arm_i) - s.v_end[j] - s.omega_end[j].cross(arm_j);
+          if (hist.damping == 0.0) hist.damping = normal_damping(law, 1.0 / (inv_mi + pr.inv_mass[j]));
+          const ContactResult c = contact_force(law, g, v_half, v_end, hist.damping, dt_history, hist.xi);
+          hist.overlap = g.overlap;
+          f += c.force;
+          torque += arm_i.cross(c.force);
+          s.f[j] -= c.force;
+          s.torque[j] -= arm_j.cross(c.force);
+          // Each pair's loss is shared equally by its two grains.
+          en += 0.5 * c.e_normal, et += 0.5 * c.e_tangential, es += 0.5 * c.e_sliding;
+          diss[kNormalDashpotPP][j] += 0.5 * c.e_normal;
+          diss[kTangentialDashpotPP][j] += 0.5 * c.e_tangential;
+          diss[kSlidingPP][j] += 0.5 * c.e_sliding;
         }
-        if (warm.slack > 0) {
-          touching = false;
-        } else {
-          const SqResult res = superquadric_pair(body_i, superquadric_body(particles_, j), warm, g);
-          failures += (res == SqResult::Failed);
-          touching = res == SqResult::Touching;
-        }
+        s.f[i] += f;
+        s.torque[i] += torque;
+        diss[kNormalDashpotPP][i] += en;
+        diss[kTangentialDashpotPP][i] += et;
+        diss[kSlidingPP][i] += es;
       }
-      if (!touching) {
-        // A contact that has just opened releases its tangential spring: that energy is lost.
-        const double released = hist.xi.squaredNorm() > 0 ? tangential_elastic_energy(law, hist.xi) : 0.0;
-        load = PartnerLoad{};
-        load.e_sliding = static_cast<float>(0.5 * released);
-        es += 0.5 * released;
-        hist = ContactHistory{};
-        continue;
-      }
-      const Vec3 arm_i = g.point - xi, arm_j = g.point - s.x[j];
-      const Vec3 v_half = vi + wi.cross(arm_i) - s.v[j] - s.omega[j].cross(arm_j);
-      const Vec3 v_end = vi_end + wi_end.cross(arm_i) - s.v_end[j] - s.omega_end[j].cross(arm_j);
-      if (hist.damping == 0.0) hist.damping = normal_damping(law, 1.0 / (inv_mi + pr.inv_mass[j]));
-      const ContactResult c = contact_force(law, g, v_half, v_end, hist.damping, dt_history, hist.xi);
-      hist.overlap = g.overlap;
-      f += c.force;
-      torque += arm_i.cross(c.force);
-      en += 0.5 * c.e_normal, et += 0.5 * c.e_tangential, es += 0.5 * c.e_sliding;
-      load.force = -c.force;
-      load.torque = arm_j.cross(load.force);
-      load.e_normal = static_cast<float>(0.5 * c.e_normal);
-      load.e_tangential = static_cast<float>(0.5 * c.e_tangential);
-      load.e_sliding = static_cast<float>(0.5 * c.e_sliding);
     }
-    s.f[i] = f;
-    s.torque[i] = torque;
-    diss[kNormalDashpotPP][i] += en;
-    diss[kTangentialDashpotPP][i] += et;
-    diss[kSlidingPP][i] += es;
   }
   sq_failures_ += failures;
 }

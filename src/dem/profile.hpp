@@ -7,7 +7,7 @@
 namespace drumroll::dem {
 
 struct Profile {
-  double integrate = 0, walls_move = 0, neighbors = 0, pair_contacts = 0, gather_and_walls = 0;
+  double integrate = 0, walls_move = 0, neighbors = 0, pair_contacts = 0, wall_contacts = 0;
   double ledger = 0, output = 0, coupling = 0;
   std::int64_t rebuilds = 0, sorts = 0;
 };

@@ -212,10 +212,10 @@ bool solve_midway(const SqBody& A, const SqBody& B, Vec3& X, double& lambda, Gau
     const double len = xi.norm();
     if (len > 0.5) xi *= 0.5 / len, dl *= 0.5 / len;
     // Quadratic convergence: after a step of relative size |xi| the error is ~|xi|^2. Once the
-    // step is below `accept` the stepped point is the answer; only its gauge values and
-    // gradients are still needed.
-    // The values and gradients there follow from the Taylor expansion to the same accuracy.
-    if (len < accept) {
+    // step and the residual (it is what the step is computed from: a stalled iteration takes
+    // small steps far from the answer) are below `accept`, the stepped point is the answer; its
+    // values and gradients follow from the Taylor expansion to the same accuracy.
+    if (len < accept && m < accept * accept) {
       const Vec3 dX = s * xi;
       X += dX;
       lambda = std::max(lambda + dl, 0.5 * lambda);
@@ -230,10 +230,11 @@ bool solve_midway(const SqBody& A, const SqBody& B, Vec3& X, double& lambda, Gau
       const Vec3 nx = X + scale * s * xi;
       Gauge na = gauge(A, nx, true), nb = gauge(B, nx, true);
       const double nm = merit(na, nb, nl);
-      if (nm <= m || bt == 11) {
+      if (nm <= m) {
         X = nx, lambda = nl, ga = na, gb = nb, m = nm;
         break;
       }
+      if (bt == 11) return false;  // no descent: the caller starts again from the line of centres
       scale *= 0.5;
     }
   }

@@ -18,8 +18,9 @@ StepLimits step_limits(const Particles& p, const ContactLaw& pp, const ContactLa
     const double m = p.props.mass[i];
     const double r = p.props.bound_radius[i];
     const double rot = 1.0 + m * r * r / p.props.inertia[i].minCoeff();
-    const double pair = std::max(pp.k_n, pp.k_t * rot) * 2.0 / m;
-    const double wall = std::max(pw.k_n, pw.k_t * rot) / m;
+    const double rot_n = p.props.shape[i] == ShapeKind::Sphere ? 1.0 : rot;
+    const double pair = std::max(pp.k_n * rot_n, pp.k_t * rot) * 2.0 / m;
+    const double wall = std::max(pw.k_n * rot_n, pw.k_t * rot) / m;
     w2max = std::max({w2max, pair, wall});
     mmin = std::min(mmin, m);
   }

@@ -1,7 +1,6 @@
 // Particle-wall contacts: candidate lists (rebuilt with the neighbour list) and the per-particle
-// force pass, fused with the gather of the particle-particle records so each particle is
-// visited once per step. Wall loads are summed per fixed chunk of particles, then over chunks in
-// order, so they too are independent of the thread count.
+// force pass. Wall loads are summed per fixed chunk of particles, then over chunks in order, so
+// they are independent of the thread count.
 #include <omp.h>
 
 #include <algorithm>
@@ -194,9 +193,8 @@ void World::wall_contacts_of(std::size_t i, double dt_history, Vec3& f, Vec3& to
   }
 }
 
-void World::gather_forces_and_wall_contacts(double dt_history) {
+void World::compute_wall_contacts(double dt_history) {
   ParticleState& s = particles_.state;
-  auto& diss = particles_.energy.dissipated;
   const std::size_t n = particles_.size();
   const std::size_t nw = walls_.size();
   const std::size_t chunks = (n + kChunk - 1) / kChunk;
@@ -211,23 +209,8 @@ void World::gather_forces_and_wall_contacts(double dt_history) {
       std::fill(wt.begin(), wt.end(), Vec3::Zero());
       const std::size_t end = std::min(n, (c + 1) * kChunk);
       for (std::size_t i = c * kChunk; i < end; ++i) {
-        // The grain's own pair share is already in s.f / s.torque (pair loop); add the shares
-        // it received as a partner, in entry order.
-        double fx = 0, fy = 0, fz = 0, tx = 0, ty = 0, tz = 0, en = 0, et = 0, es = 0;
-        for (std::int32_t q = nlist_.in_start[i]; q < nlist_.in_start[i + 1]; ++q) {
-          const PartnerLoad& l = partner_load_[nlist_.in_entry[q]];
-          fx += l.force.x(), fy += l.force.y(), fz += l.force.z();
-          tx += l.torque.x(), ty += l.torque.y(), tz += l.torque.z();
-          en += l.e_normal, et += l.e_tangential, es += l.e_sliding;
-        }
-        Vec3 f = s.f[i] + Vec3(fx, fy, fz), torque = s.torque[i] + Vec3(tx, ty, tz);
-        diss[kNormalDashpotPP][i] += en;
-        diss[kTangentialDashpotPP][i] += et;
-        diss[kSlidingPP][i] += es;
-        if (wall_list_.start[i] != wall_list_.start[i + 1])
-          wall_contacts_of(i, dt_history, f, torque, wf, wt);
-        s.f[i] = f;
-        s.torque[i] = torque;
+        if (wall_list_.start[i] == wall_list_.start[i + 1]) continue;
+        wall_contacts_of(i, dt_history, s.f[i], s.torque[i], wf, wt);
       }
       for (std::size_t w = 0; w < nw; ++w) chunk_force[c * nw + w] = wf[w], chunk_torque[c * nw + w] = wt[w];
     }

@@ -102,8 +102,8 @@ void World::compute_forces(double dt_history) {
     ScopedTimer t(profile_.pair_contacts);
     compute_pair_contacts(dt_history);
   }
-  ScopedTimer t(profile_.gather_and_walls);
-  gather_forces_and_wall_contacts(dt_history);
+  ScopedTimer t(profile_.wall_contacts);
+  compute_wall_contacts(dt_history);
 }
 
 void World::advance_walls() {
@@ -165,10 +165,11 @@ void World::rebuild_contacts() {
       throw InstabilityError("grain " + std::to_string(particles_.props.id[i]) + " has a non-finite position at t = " +
                              std::to_string(time_) + " s (step " + std::to_string(steps_) + ")");
     }
+  // Sorting at every rebuild is what lets the pair loop run in slabs (neighbor_list.hpp); it also
+  // keeps neighbours close in memory. It costs one pass over the particle arrays.
   std::vector<std::int32_t> old_of_new(n);
   std::iota(old_of_new.begin(), old_of_new.end(), 0);
-  if (settings_.sort_every > 0 && (profile_.rebuilds - 1) % settings_.sort_every == 0 && n > 1)
-    sort_particles_spatially(old_of_new);
+  if (n > 1) sort_particles_spatially(old_of_new);
 
   // Pair list, carrying each live contact's history over to its new entry.
   const NeighborList old = nlist_;
@@ -176,7 +177,6 @@ void World::rebuild_contacts() {
   const std::vector<SuperquadricWarmStart> old_warm = std::move(pair_warm_);
   nlist_.build(particles_.state.x, particles_.props.bound_radius, settings_.skin);
   pair_history_.assign(nlist_.entries(), ContactHistory{});
-  partner_load_.assign(nlist_.entries(), PartnerLoad{});
   if (has_superquadrics_) pair_warm_.assign(nlist_.entries(), SuperquadricWarmStart{});
   if (!old_history.empty()) {
     const auto& x = particles_.state.x;

@@ -28,7 +28,6 @@ struct WorldSettings {
   double dt = 1e-6;                   // time step [s]
   Vec3 gravity = Vec3(0, -9.81, 0);   // [m/s^2]
   double skin = 0.0;                  // neighbour-list skin [m]
-  int sort_every = 20;                // neighbour rebuilds between spatial sorts; 0 = never
 };
 
 class World {
@@ -91,7 +90,7 @@ class World {
   void sort_particles_spatially(std::vector<std::int32_t>& old_of_new);
   void build_wall_candidates(const std::vector<std::int32_t>& old_of_new);
   void compute_pair_contacts(double dt_history);
-  void gather_forces_and_wall_contacts(double dt_history);
+  void compute_wall_contacts(double dt_history);
   void wall_contacts_of(std::size_t i, double dt_history, Vec3& f, Vec3& torque,
                         std::vector<Vec3>& wall_force, std::vector<Vec3>& wall_torque);
   void compute_forces(double dt_history);
@@ -103,7 +102,6 @@ class World {
 
   NeighborList nlist_;
   std::vector<ContactHistory> pair_history_;
-  std::vector<PartnerLoad> partner_load_;
   WallContactList wall_list_;
   std::vector<SuperquadricWarmStart> pair_warm_;  // aligned with the list; empty without SQs
   bool has_superquadrics_ = false;

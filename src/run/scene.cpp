@@ -185,7 +185,6 @@ Scene build_scene(const Scenario& s, const std::optional<dem::WallPose>& contain
   ws.dt = scene.dt;
   ws.gravity = s.simulation.gravity;
   ws.skin = s.simulation.skin;
-  ws.sort_every = s.simulation.sort_every;
   scene.world = std::make_unique<dem::World>(std::move(particles), std::move(walls), s.particle_law, s.wall_law, ws);
   dem::World& world = *scene.world;
   if (s.container.present) world.set_reference_height(0.0);  // potential energy from the floor

@@ -118,7 +118,7 @@ void SummaryBuilder::write(const std::string& path, const RunResult& r, const Ru
   }
   const dem::Profile& pr = world_.profile();
   j["profile_s"] = {{"integrate", pr.integrate}, {"walls_move", pr.walls_move}, {"neighbors", pr.neighbors},
-                    {"pair_contacts", pr.pair_contacts}, {"gather_and_walls", pr.gather_and_walls},
+                    {"pair_contacts", pr.pair_contacts}, {"wall_contacts", pr.wall_contacts},
                     {"ledger", pr.ledger}, {"output", pr.output}, {"coupling", pr.coupling}};
   std::ofstream(path) << std::setw(2) << j << "\n";
 }
@@ -146,7 +146,7 @@ void print_profile(std::ostream& o, const dem::Profile& p, double loop_seconds, 
   o << "profile (wall seconds, " << loop_seconds << " s in the loop):\n";
   const std::pair<const char*, double> rows[] = {
       {"integrate", p.integrate}, {"walls_move", p.walls_move}, {"neighbors", p.neighbors},
-      {"pair_contacts", p.pair_contacts}, {"gather_and_walls", p.gather_and_walls}, {"ledger", p.ledger},
+      {"pair_contacts", p.pair_contacts}, {"wall_contacts", p.wall_contacts}, {"ledger", p.ledger},
       {"output", p.output}, {"coupling", p.coupling}};
   for (const auto& [name, t] : rows)
     o << "  " << std::setw(18) << std::left << name << std::setw(10) << std::right << std::fixed << std::setprecision(3) << t

@@ -253,7 +253,6 @@ Scenario parse_scenario(const std::string& text, const std::string& file,
     d.t_end = t.number("t_end", dim::kTime, d.t_end, Bounds::positive());
     d.gravity = t.vec3("gravity", dim::kAcceleration, d.gravity);
     d.skin = t.number("skin", dim::kLength, 0.0, Bounds::non_negative());
-    d.sort_every = static_cast<int>(t.integer("sort_every", d.sort_every, 0, 1000000));
     d.instability_threshold =
         t.number("instability_threshold", dim::kNone, d.instability_threshold, Bounds::positive());
     t.finish();

@@ -17,7 +17,6 @@ struct SimulationDef {
   double t_end = 0.1;            // [s]
   Vec3 gravity = Vec3(0, -9.81, 0);  // [m/s^2]
   double skin = 0.0;             // neighbour skin [m]; 0 = 0.4 x largest bounding radius
-  int sort_every = 20;           // neighbour rebuilds between spatial sorts (0 = never)
   // A run stops as unstable when the energy balance error exceeds this fraction.
   double instability_threshold = 0.2;
 };

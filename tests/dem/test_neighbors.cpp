@@ -1,6 +1,7 @@
 // The cell-list Verlet list against brute force, statically and along a dynamic run (which
 // also checks that the list is rebuilt before any touching pair can be missed).
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <set>
 
 #include "dem/neighbor_list.hpp"
@@ -19,6 +20,15 @@ TEST_CASE("the neighbour list finds exactly the pairs brute force finds", "[dem]
     r.push_back(rng.uniform(0.2e-3, 1.0e-3));  // 1:5 polydisperse
   }
   const double skin = 0.1e-3;
+  {  // the list wants particles sorted by cell, as World keeps them
+    CellGrid g;
+    const double rmax = *std::max_element(r.begin(), r.end());
+    g.build(x, 2.0 * rmax + skin, std::max<std::size_t>(8 * x.size(), 4096));
+    std::vector<Vec3> xs;
+    std::vector<double> rs;
+    for (std::int32_t i : g.sorted()) xs.push_back(x[i]), rs.push_back(r[i]);
+    x.swap(xs), r.swap(rs);
+  }
   NeighborList nl;
   nl.build(x, r, skin);
   std::set<std::pair<int, int>> listed, brute;
@@ -28,14 +38,18 @@ TEST_CASE("the neighbour list finds exactly the pairs brute force finds", "[dem]
     for (int j = i + 1; j < 3000; ++j)
       if ((x[i] - x[j]).norm() < r[i] + r[j] + skin) brute.insert({i, j});
   CHECK(listed == brute);
-  // The transposed index lists each entry once under its partner.
-  std::size_t incoming = 0;
-  for (int j = 0; j < 3000; ++j)
-    for (int q = nl.in_start[j]; q < nl.in_start[j + 1]; ++q) {
-      CHECK(nl.partner[nl.in_entry[q]] == j);
-      ++incoming;
+  // Every pair's partner lies in its owner's slab or the next (what the parallel pair loop needs).
+  std::vector<int> slab_of(3000);
+  for (std::size_t s = 0; s + 1 < nl.slab_start.size(); ++s)
+    for (int i = nl.slab_start[s]; i < nl.slab_start[s + 1]; ++i) slab_of[i] = static_cast<int>(s);
+  CHECK(nl.slab_start.size() > 4);
+  bool adjacent = true;
+  for (int i = 0; i < 3000; ++i)
+    for (int k = nl.start[i]; k < nl.start[i + 1]; ++k) {
+      const int d = slab_of[nl.partner[k]] - slab_of[i];
+      adjacent = adjacent && (d == 0 || d == 1);
     }
-  CHECK(incoming == nl.entries());
+  CHECK(adjacent);
 }
 
 TEST_CASE("no touching pair is ever missing from the list during a run", "[dem]") {

@@ -1,6 +1,7 @@
 #include "scenario/scenario.hpp"
 
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -31,6 +32,20 @@ void apply_override(toml::table& root, const Override& o, const std::string& fil
     if (!n) {
       t->insert(head, toml::table{});
       n = t->get(head);
+    }
+    // An array of tables is entered by index: wall.0.radius.
+    if (n->is_array()) {
+      const std::size_t next = key.find('.');
+      const std::string index = key.substr(0, next);
+      char* end = nullptr;
+      const unsigned long i = std::strtoul(index.c_str(), &end, 10);
+      toml::array& arr = *n->as_array();
+      if (index.empty() || *end != '\0' || next == std::string::npos || i >= arr.size() || !arr[i].is_table())
+        throw_key_error("--set", o.key, o.value,
+                        "'" + head + "' is an array of " + std::to_string(arr.size()) + " tables in " + file +
+                            "; address an element as " + head + ".<index>.<key>");
+      key = key.substr(next + 1);
+      n = &arr[i];
     }
     if (!n->is_table()) throw_key_error("--set", o.key, o.value, "'" + head + "' is not a table in " + file);
     t = n->as_table();

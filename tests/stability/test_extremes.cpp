@@ -1,0 +1,296 @@
+// Numerical stability at the extremes: each case either runs with its energy ledger closing
+// within the stated tolerance, or stops early as unstable with a message naming the step and the
+// critical value. Never NaN or Inf in the written series.
+#include <catch2/catch.hpp>
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "io/hdf5_file.hpp"
+#include "support/fixtures.hpp"
+#include "run/run.hpp"
+#include "scenario/scenario.hpp"
+
+using namespace drumroll;
+namespace fs = std::filesystem;
+
+namespace {
+
+// 300 paper-sized spheres poured from a lattice into a resting capped cylinder (the paper's
+// radius, a short length): impacts, sliding, rolling and a settled bed in 0.15 s.
+const char* kPour = R"(
+[simulation]
+t_end = 0.15
+[particles]
+count = 300
+radius = 0.6e-3
+region_min = [-0.012, -0.030, -0.006]
+region_max = [0.012, 0.030, 0.006]
+settle_time = 0.0
+[[wall]]
+type = "cylinder"
+axis = [0, 0, 1]
+radius = 0.0375
+length = 0.014
+[output]
+series_every = 2e-3
+)";
+
+struct Outcome {
+  RunStatus status;
+  std::string message;
+  nlohmann::json summary;
+  bool finite_series = true;
+  double max_overlap_ratio = 0;  // largest overlap / radius sampled
+  double balance() const { return std::abs(summary["energy"]["balance_error"].get<double>()); }
+};
+
+Outcome run_case(const std::string& name, const std::string& toml, const std::vector<Override>& overrides) {
+  const std::string dir = (fs::temp_directory_path() / ("drumroll_extreme_" + name)).string();
+  fs::remove_all(dir);
+  RunOptions opt;
+  opt.out_dir = dir, opt.quiet = true;
+  const RunResult r = run_scenario(parse_scenario(toml, name + ".toml", overrides), opt);
+  Outcome o{r.status, r.message, {}};
+  std::ifstream in(dir + "/summary.json");
+  o.summary = nlohmann::json::parse(in);
+  io::H5Handle f = io::open_file(dir + "/run.h5", false);
+  std::size_t rows, cols;
+  for (const char* series : {"kinetic_energy", "potential_energy", "elastic_energy", "dissipated_normal",
+                             "dissipated_tangential", "work_walls"})
+    for (double v : io::read_doubles(f.get(), std::string("/series/") + series, rows, cols))
+      o.finite_series = o.finite_series && std::isfinite(v);
+  for (double v : io::read_doubles(f.get(), "/series/max_overlap_ratio", rows, cols))
+    o.max_overlap_ratio = std::max(o.max_overlap_ratio, v);
+  return o;
+}
+
+// A completed run whose ledger closes within `tolerance` of the initial energy.
+void require_stable(const Outcome& o, double tolerance) {
+  INFO(o.message);
+  CHECK(o.status == RunStatus::Completed);
+  CHECK(o.finite_series);
+  CHECK(o.balance() < tolerance);
+}
+
+}  // namespace
+
+TEST_CASE("extreme restitution runs stably with a closed ledger", "[stability]") {
+  for (const char* e : {"0.01", "0.99"}) {
+    DYNAMIC_SECTION("e = " << e) {
+      require_stable(run_case(std::string("e") + e, kPour, {{"contact.restitution", e}}), 0.01);
+    }
+  }
+}
+
+TEST_CASE("extreme friction runs stably with a closed ledger", "[stability]") {
+  for (const char* mu : {"0.0", "2.0"}) {
+    DYNAMIC_SECTION("mu = " << mu) {
+      require_stable(run_case(std::string("mu") + mu, kPour, {{"contact.friction", mu}}), 0.01);
+    }
+  }
+}
+
+TEST_CASE("stiffness from 60 to 6e5 N/m with the step following", "[stability]") {
+  // The step is a fixed fraction of the critical step, so it shrinks as sqrt(1/k_n).
+  for (const char* k : {"60.0", "6.0e5"}) {
+    DYNAMIC_SECTION("k_n = " << k) {
+      const bool stiff = std::string(k) == "6.0e5";
+      // The stiff case is 32x more steps: its lattice starts just above the shell, so it lands early.
+      std::vector<Override> o = {{"contact.k_n", k}};
+      if (stiff) o.insert(o.end(), {{"simulation.t_end", "0.03"}, {"particles.region_min", "[-0.012, -0.034, -0.006]"},
+                                    {"particles.region_max", "[0.012, 0.0, 0.006]"}});
+      const Outcome out = run_case(std::string("k") + k, kPour, o);
+      require_stable(out, 0.01);
+      CHECK(out.summary["energy"]["dissipated_normal"].get<double>() > 0.1 * out.summary["energy"]["initial"].get<double>());
+    }
+  }
+}
+
+TEST_CASE("the step at 0.05, 0.2 and 0.5 of the critical step runs or stops; at 1.0 it is stopped", "[stability]") {
+  // Measured on this pour: 0.05 closes to 0.2 %, 0.2 to 5 %; at 0.5 a collision takes about three
+  // steps and the energy error reaches the 20 % watch within 40 ms.
+  SECTION("0.05") { require_stable(run_case("dt005", kPour, {{"simulation.dt_fraction", "0.05"}}), 0.01); }
+  SECTION("0.2") { require_stable(run_case("dt02", kPour, {{"simulation.dt_fraction", "0.2"}}), 0.06); }
+  for (const char* fraction : {"0.5", "1.0"}) {
+    DYNAMIC_SECTION(fraction) {
+      const Outcome o = run_case(std::string("dt") + fraction, kPour, {{"simulation.dt_fraction", fraction}, {"simulation.t_end", "0.5"}});
+      CHECK(o.finite_series);
+      if (std::string(fraction) == "1.0") CHECK(o.status == RunStatus::Unstable);
+      if (o.status == RunStatus::Completed) {
+        CHECK(o.balance() < 0.2);
+      } else {
+        CHECK(o.status == RunStatus::Unstable);
+        CHECK_THAT(o.message, Catch::Matchers::Contains("the time step"));
+        CHECK_THAT(o.message, Catch::Matchers::Contains(std::string(fraction == std::string("0.5") ? "0.5" : "1") + " x the critical step"));
+      }
+    }
+  }
+}
+
+TEST_CASE("grains ten times smaller and larger than the paper's", "[stability]") {
+  // The whole scene scales with the grain, so the same pour happens at another size.
+  SECTION("r = 0.06 mm") {
+    require_stable(run_case("small", kPour, {{"particles.radius", "0.06e-3"},
+                                             {"particles.region_min", "[-0.0012, -0.0030, -0.0006]"},
+                                             {"particles.region_max", "[0.0012, 0.0030, 0.0006]"},
+                                             {"wall.0.radius", "0.00375"}, {"wall.0.length", "0.0014"},
+                                             {"simulation.t_end", "0.02"}}),
+                   0.01);
+  }
+  SECTION("r = 6 mm") {
+    require_stable(run_case("large", kPour, {{"particles.radius", "6e-3"},
+                                             {"particles.region_min", "[-0.12, -0.30, -0.06]"},
+                                             {"particles.region_max", "[0.12, 0.30, 0.06]"},
+                                             {"wall.0.radius", "0.375"}, {"wall.0.length", "0.14"},
+                                             {"simulation.t_end", "0.4"}}),
+                   0.01);
+  }
+}
+
+TEST_CASE("a bed of mixed sizes 1:10", "[stability]") {
+  const char* mixed = R"(
+[simulation]
+t_end = 0.1
+[particles]
+count = 400
+radius_min = 0.15e-3
+radius_max = 1.5e-3
+region_min = [-0.012, -0.030, -0.005]
+region_max = [0.012, 0.030, 0.005]
+settle_time = 0.0
+[[wall]]
+type = "cylinder"
+axis = [0, 0, 1]
+radius = 0.0375
+length = 0.014
+[output]
+series_every = 2e-3
+)";
+  require_stable(run_case("mixed", mixed, {}), 0.01);
+}
+
+TEST_CASE("strong centrifuging: a drum at omega^2 R / g = 10", "[stability]") {
+  // omega = sqrt(10 g / R) = 51.1 rad/s; the wall's work enters the ledger.
+  const Outcome o = run_case("centrifuge", kPour, {{"wall.0.angular_velocity", "[0, 0, 51.1]"}, {"simulation.t_end", "0.1"}});
+  require_stable(o, 0.01);
+  CHECK(o.summary["energy"]["work_walls"].get<double>() > 0);
+}
+
+TEST_CASE("a grain dropped at 5 m/s onto a bed", "[stability]") {
+  // The bed is still falling from its lattice (about 0.1 m/s) when the grain hits it at 5 m/s.
+  const char* drop = R"(
+[simulation]
+t_end = 0.02
+[particles]
+count = 200
+radius = 0.6e-3
+region_min = [-0.004, 0.0, -0.004]
+region_max = [0.004, 0.010, 0.004]
+settle_time = 0.0
+[[particle]]
+shape = "sphere"
+radius = 0.6e-3
+density = 1600
+position = [0.0, 0.05, 0.0]
+velocity = [0.0, -5.0, 0.0]
+[[wall]]
+type = "plane"
+normal = [0, 1, 0]
+[output]
+series_every = 1e-5
+)";
+  const Outcome o = run_case("drop", drop, {});
+  require_stable(o, 0.01);
+  // Peak overlap at 5 m/s is v sqrt(m*/k) = 0.29 r: large but well inside the 50 % watch.
+  CHECK(o.max_overlap_ratio > 0.15);
+  CHECK(o.max_overlap_ratio < 0.5);
+}
+
+TEST_CASE("a single grain and no grains", "[stability]") {
+  const char* one = R"(
+[simulation]
+t_end = 0.05
+[[particle]]
+shape = "sphere"
+radius = 0.6e-3
+density = 1600
+position = [0.0, 0.002, 0.0]
+[[wall]]
+type = "plane"
+normal = [0, 1, 0]
+)";
+  require_stable(run_case("single", one, {}), 0.01);
+  const Outcome none = run_case("none", kPour, {{"particles.count", "0"}, {"simulation.t_end", "0.01"}});
+  CHECK(none.status == RunStatus::Completed);
+  CHECK(none.summary["particles"] == 0);
+  CHECK(none.finite_series);
+}
+
+namespace {
+// A bed of 100 grains settled on a floor inside a tube, then left alone.
+const char* kResting = R"(
+[simulation]
+dt_fraction = 0.05
+[particles]
+count = 100
+radius = 0.6e-3
+region_min = [-0.003, 0.0, -0.003]
+region_max = [0.003, 0.01, 0.003]
+settle_time = 1.0
+settle_speed = 1e-4
+[[wall]]
+type = "plane"
+normal = [0, 1, 0]
+[[wall]]
+type = "cylinder"
+origin = [0, 0.02, 0]
+axis = [0, 1, 0]
+radius = 0.0035
+length = 0.04
+capped = false
+)";
+
+double max_displacement(const dem::Particles& p, const std::vector<Vec3>& x0_by_id) {
+  double worst = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    worst = std::max(worst, (p.state.x[i] - x0_by_id[static_cast<std::size_t>(p.props.id[i])]).norm());
+  return worst;
+}
+
+std::vector<Vec3> positions_by_id(const dem::Particles& p) {
+  std::vector<Vec3> x(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) x[static_cast<std::size_t>(p.props.id[i])] = p.state.x[i];
+  return x;
+}
+}  // namespace
+
+TEST_CASE("grains resting in contact for 1e6 steps neither creep nor drift", "[stability][long]") {
+  Scene scene = test::scene_from(kResting);
+  dem::World& w = *scene.world;
+  const auto x0 = positions_by_id(w.particles());
+  const double e0 = w.balance_error() * w.initial_energy();
+  for (int k = 0; k < 1000000; ++k) w.step();
+  const double creep = max_displacement(w.particles(), x0);
+  const double drift = w.balance_error() * w.initial_energy() - e0;
+  INFO("creep " << creep << " m, energy drift " << drift << " J of E0 " << w.initial_energy() << " J, kinetic "
+                << w.energy().kinetic() << " J");
+  CHECK(creep < 1e-3 * 0.6e-3);
+  CHECK(std::abs(drift) < 1e-9 * w.initial_energy());
+  CHECK(w.energy().kinetic() < 1e-12 * w.initial_energy());
+}
+
+TEST_CASE("a resting bed over 1e7 steps keeps its energy to round-off", "[stability][long]") {
+  Scene scene = test::scene_from(kResting, "resting.toml");
+  dem::World& w = *scene.world;
+  const double e0 = w.balance_error() * w.initial_energy();
+  double worst = 0;
+  for (int block = 0; block < 100; ++block) {
+    for (int k = 0; k < 100000; ++k) w.step();
+    worst = std::max(worst, std::abs(w.balance_error() * w.initial_energy() - e0));
+  }
+  INFO("largest energy residual change " << worst << " J of E0 " << w.initial_energy() << " J after " << w.steps() << " steps");
+  CHECK(worst < 1e-9 * w.initial_energy());
+}

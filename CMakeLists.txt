@@ -24,14 +24,21 @@ find_package(PkgConfig REQUIRED)
 # Double-precision Bullet: the plain `bullet` package / find_package(Bullet) is single precision,
 # too coarse to resolve micrometre overlaps against a container 0.1 m from the origin.
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+# MPI (OpenMPI from Debian) spreads sweep cases over ranks; without it a sweep runs on one machine.
+find_package(MPI COMPONENTS CXX)
 
 file(GLOB_RECURSE DRUMROLL_SOURCES CONFIGURE_DEPENDS
-  src/dem/*.cpp src/io/*.cpp src/scenario/*.cpp src/rigid/*.cpp src/coupling/*.cpp src/run/*.cpp)
+  src/dem/*.cpp src/io/*.cpp src/scenario/*.cpp src/rigid/*.cpp src/coupling/*.cpp src/run/*.cpp src/sweep/*.cpp)
 add_library(drumroll_core STATIC ${DRUMROLL_SOURCES})
 target_include_directories(drumroll_core PUBLIC src ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(drumroll_core PUBLIC DRUMROLL_VERSION="${PROJECT_VERSION}")
 target_link_libraries(drumroll_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX ${HDF5_C_LIBRARIES}
   tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json PkgConfig::BULLET)
+target_compile_definitions(drumroll_core PRIVATE DRUMROLL_PLOT_SWEEP="${CMAKE_SOURCE_DIR}/validation/plot_sweep.py")
+if(MPI_CXX_FOUND)
+  target_compile_definitions(drumroll_core PUBLIC DRUMROLL_HAVE_MPI)
+  target_link_libraries(drumroll_core PUBLIC MPI::MPI_CXX)
+endif()
 
 add_executable(drumroll src/app/main.cpp)
 target_link_libraries(drumroll PRIVATE drumroll_core CLI11::CLI11)

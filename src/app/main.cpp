@@ -1,11 +1,13 @@
-// drumroll: the command line. `run` a scenario, `check` it without running.
+// drumroll: the command line. `run` a scenario, `check` it without running, `sweep` over cases.
 #include <CLI/CLI.hpp>
 #include <exception>
+#include <filesystem>
 #include <iostream>
 
 #include "run/run.hpp"
 #include "scenario/input_error.hpp"
 #include "scenario/scenario.hpp"
+#include "sweep/sweep.hpp"
 
 namespace {
 
@@ -42,8 +44,34 @@ int main(int argc, char** argv) {
   check->add_option("scenario", scenario, "scenario file (TOML)")->required();
   check->add_option("--set", sets, "override a scenario key (repeatable)");
 
+  CLI::App* sweep = app.add_subcommand("sweep", "run every case of a parameter sweep (also under mpirun)");
+  std::string sweep_file;
+  int only_case = -1;
+  bool table_only = false, emit_slurm = false;
+  sweep->add_option("sweep", sweep_file, "sweep file (TOML: [sweep] base, [set], [vary])")->required();
+  sweep->add_option("--case", only_case, "run only this case (a Slurm array task)");
+  sweep->add_flag("--table", table_only, "run nothing; gather the table and plot from the case folders");
+  sweep->add_flag("--emit-slurm", emit_slurm, "write a Slurm job-array script for the sweep and exit");
+  sweep->add_option("--threads", threads, "OpenMP threads per case (default: cores divided among the cases)");
+
   CLI11_PARSE(app, argc, argv);
   try {
+    if (sweep->parsed()) {
+      const drumroll::sweep::SweepSpec spec = drumroll::sweep::load_sweep(sweep_file);
+      // A bad [set] would fail every case: refuse it before any run. A bad varied value fails
+      // only its own cases, which the table reports.
+      (void)drumroll::load_scenario(spec.base_scenario, spec.fixed);
+      const std::string exe = std::filesystem::read_symlink("/proc/self/exe").string();
+      if (emit_slurm) {
+        drumroll::sweep::emit_slurm(spec, exe, std::cout);
+        return 0;
+      }
+      drumroll::sweep::Ranks ranks(&argc, &argv);
+      drumroll::sweep::SweepOptions opt;
+      opt.exe = exe, opt.table_only = table_only, opt.threads_per_case = threads;
+      if (only_case >= 0) opt.only_case = only_case;
+      return drumroll::sweep::run_sweep(spec, opt, ranks, std::cerr);
+    }
     const drumroll::Scenario s = drumroll::load_scenario(scenario, parse_overrides(sets));
     if (check->parsed()) {
       std::cout << scenario << ": ok\n";

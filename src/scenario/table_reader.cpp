@@ -53,7 +53,10 @@ TableReader::TableReader(std::string file, const toml::table& table, std::string
 std::string TableReader::location(const std::string& key) const {
   const toml::node* n = table_->get(key);
   std::string where = file_;
-  if (n && n->source().begin.line > 0) where += ":" + std::to_string(n->source().begin.line);
+  if (n && n->source().begin.line > 0) {
+    where += ':';  // appended piecewise: GCC 12 warns falsely (-Wrestrict) on ":" + to_string
+    where += std::to_string(n->source().begin.line);
+  }
   return where;
 }
 

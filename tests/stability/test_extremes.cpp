@@ -230,7 +230,9 @@ normal = [0, 1, 0]
 }
 
 namespace {
-// A bed of 100 grains settled on a floor inside a tube, then left alone.
+// A bed of 100 grains settled on a floor inside a tube until it is at rest (rms speed 1 um/s),
+// then left alone. Measured: a bed released at 0.1 mm/s still compacts by 0.08 r over the next
+// 1e6 steps, and its energy residual moves by 2e-8 E0 while it does; at rest neither happens.
 const char* kResting = R"(
 [simulation]
 dt_fraction = 0.05
@@ -239,8 +241,8 @@ count = 100
 radius = 0.6e-3
 region_min = [-0.003, 0.0, -0.003]
 region_max = [0.003, 0.01, 0.003]
-settle_time = 1.0
-settle_speed = 1e-4
+settle_time = 3.0
+settle_speed = 1e-6
 [[wall]]
 type = "plane"
 normal = [0, 1, 0]
@@ -265,32 +267,35 @@ std::vector<Vec3> positions_by_id(const dem::Particles& p) {
   for (std::size_t i = 0; i < p.size(); ++i) x[static_cast<std::size_t>(p.props.id[i])] = p.state.x[i];
   return x;
 }
+
+// Energy not accounted for by the ledger, in J (the balance error times E0).
+double residual(const dem::World& w) { return w.balance_error() * w.initial_energy(); }
 }  // namespace
 
 TEST_CASE("grains resting in contact for 1e6 steps neither creep nor drift", "[stability][long]") {
   Scene scene = test::scene_from(kResting);
   dem::World& w = *scene.world;
   const auto x0 = positions_by_id(w.particles());
-  const double e0 = w.balance_error() * w.initial_energy();
+  const double r0 = residual(w);
   for (int k = 0; k < 1000000; ++k) w.step();
   const double creep = max_displacement(w.particles(), x0);
-  const double drift = w.balance_error() * w.initial_energy() - e0;
+  const double drift = residual(w) - r0;
   INFO("creep " << creep << " m, energy drift " << drift << " J of E0 " << w.initial_energy() << " J, kinetic "
                 << w.energy().kinetic() << " J");
-  CHECK(creep < 1e-3 * 0.6e-3);
-  CHECK(std::abs(drift) < 1e-9 * w.initial_energy());
+  CHECK(creep < 1e-4 * 0.6e-3);
+  CHECK(std::abs(drift) < 1e-10 * w.initial_energy());
   CHECK(w.energy().kinetic() < 1e-12 * w.initial_energy());
 }
 
 TEST_CASE("a resting bed over 1e7 steps keeps its energy to round-off", "[stability][long]") {
   Scene scene = test::scene_from(kResting, "resting.toml");
   dem::World& w = *scene.world;
-  const double e0 = w.balance_error() * w.initial_energy();
+  const double r0 = residual(w);
   double worst = 0;
   for (int block = 0; block < 100; ++block) {
     for (int k = 0; k < 100000; ++k) w.step();
-    worst = std::max(worst, std::abs(w.balance_error() * w.initial_energy() - e0));
+    worst = std::max(worst, std::abs(residual(w) - r0));
   }
   INFO("largest energy residual change " << worst << " J of E0 " << w.initial_energy() << " J after " << w.steps() << " steps");
-  CHECK(worst < 1e-9 * w.initial_energy());
+  CHECK(worst < 1e-10 * w.initial_energy());
 }

@@ -1,0 +1,123 @@
+#include "sweep/case_runner.hpp"
+
+#include <fcntl.h>
+#include <omp.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+extern char** environ;
+
+namespace drumroll::sweep {
+namespace fs = std::filesystem;
+
+namespace {
+
+nlohmann::json overrides_json(const std::vector<Override>& overrides) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const Override& o : overrides) j[o.key] = o.value;
+  return j;
+}
+
+nlohmann::json read_json(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return nullptr;
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception&) {
+    return nullptr;  // half-written: the case did not finish
+  }
+}
+
+void write_json_atomically(const std::string& path, const nlohmann::json& j) {
+  const std::string tmp = path + ".tmp";
+  std::ofstream(tmp) << j.dump(2) << "\n";
+  fs::rename(tmp, path);
+}
+
+// The last line of the case's log that says what went wrong.
+std::string last_error_line(const std::string& log) {
+  std::ifstream in(log);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (line.find("error") != std::string::npos || line.find("unstable") != std::string::npos) last = line;
+  return last;
+}
+
+}  // namespace
+
+nlohmann::json finished_result(const Case& c, const std::string& dir) {
+  const nlohmann::json r = read_json(dir + "/result.json");
+  if (r.is_null() || r.value("status", "") == "interrupted") return nullptr;
+  if (r.value("overrides", nlohmann::json()) != overrides_json(c.overrides())) return nullptr;
+  return r;
+}
+
+CaseJob start_case(const std::string& exe, const SweepSpec& spec, const Case& c, int threads) {
+  CaseJob job{c, spec.out_dir + "/" + c.name};
+  fs::create_directories(job.dir);
+  fs::remove(job.dir + "/result.json");
+  write_json_atomically(job.dir + "/case.json", {{"case", c.index}, {"sweep", spec.file},
+                                                 {"base", spec.base_scenario}, {"overrides", overrides_json(c.overrides())}});
+  std::vector<std::string> args = {exe, "run", spec.base_scenario, "--out", job.dir, "--quiet",
+                                   "--threads", std::to_string(threads)};
+  for (const Override& o : c.overrides()) args.insert(args.end(), {"--set", o.key + "=" + o.value});
+  std::vector<char*> argv;
+  for (std::string& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+
+  posix_spawn_file_actions_t files;
+  posix_spawn_file_actions_init(&files);
+  const std::string log = job.dir + "/log.txt";
+  posix_spawn_file_actions_addopen(&files, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_adddup2(&files, STDOUT_FILENO, STDERR_FILENO);
+  const int rc = posix_spawn(&job.pid, exe.c_str(), &files, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&files);
+  if (rc != 0) throw std::runtime_error("cannot start " + exe + " for " + c.name + ": " + std::strerror(rc));
+  job.started = omp_get_wtime();
+  return job;
+}
+
+nlohmann::json finish_case(const CaseJob& job, int wait_status) {
+  nlohmann::json r;
+  r["case"] = job.c.index;
+  r["name"] = job.c.name;
+  r["overrides"] = overrides_json(job.c.overrides());
+  nlohmann::json params = nlohmann::json::object();
+  for (const Override& o : job.c.parameters) params[o.key] = o.value;
+  r["parameters"] = params;
+  r["wall_time_s"] = omp_get_wtime() - job.started;
+  const int code = WIFEXITED(wait_status) ? WEXITSTATUS(wait_status) : -1;
+  r["exit_code"] = code;
+  const nlohmann::json s = read_json(job.dir + "/summary.json");
+  if (WIFSIGNALED(wait_status)) {
+    // Killed from outside (the sweep was stopped) or crashed: only SIGINT/SIGTERM mean "redo".
+    const int sig = WTERMSIG(wait_status);
+    r["status"] = (sig == SIGINT || sig == SIGTERM || sig == SIGKILL) ? "interrupted" : "failed";
+    r["message"] = "terminated by signal " + std::to_string(sig);
+  } else if (code == 2 || s.is_null()) {
+    r["status"] = "failed";
+    r["message"] = last_error_line(job.dir + "/log.txt");
+  } else {
+    r["status"] = s.value("status", "failed");
+    r["message"] = s.value("message", "");
+  }
+  if (!s.is_null()) {
+    r["stopping_distance_m"] = s.value("stopping_distance_m", nlohmann::json());
+    r["stop_time_s"] = s.value("stop_time_s", nlohmann::json());
+    r["t_end"] = s.value("t_end", nlohmann::json());
+    r["particles"] = s.value("particles", nlohmann::json());
+    const nlohmann::json e = s.value("energy", nlohmann::json::object());
+    for (const char* k : {"dissipated_normal", "dissipated_tangential", "dissipated_total", "tangential_share",
+                          "dissipated_rigid", "balance_error", "system_balance_error"})
+      r[k] = e.value(k, nlohmann::json());
+    r["run_wall_time_s"] = s.value("total_wall_time_s", nlohmann::json());
+  }
+  write_json_atomically(job.dir + "/result.json", r);
+  return r;
+}
+
+}  // namespace drumroll::sweep

@@ -1,0 +1,174 @@
+// Sweeps: the cases a sweep file names, a local run and an `mpirun -np 2` run giving the same
+// table, a killed sweep resuming without redoing finished cases, a failed case not stopping the rest.
+#include <catch2/catch.hpp>
+#include <csignal>
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "scenario/input_error.hpp"
+#include "sweep/sweep_spec.hpp"
+
+using namespace drumroll;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string write_sweep(const std::string& name, const std::string& body) {
+  const fs::path dir = fs::temp_directory_path() / ("drumroll_sweep_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string file = (dir / (name + ".toml")).string();
+  std::ofstream(file) << "[sweep]\nbase = \"" DRUMROLL_SOURCE_DIR "/scenarios/ramp_release_quick.toml\"\nout = \""
+                      << (dir / "out").string() << "\"\n"
+                      << body;
+  return file;
+}
+
+// The tiny scene of scenarios/sweeps/tiny.toml: 150 coarse spheres, 0.6 s, friction x seed.
+const char* kTinyCases = R"(
+[set]
+"particles.count" = 150
+"particles.settle_time" = 0.15
+"simulation.t_end" = 0.6
+[vary]
+"contact.friction" = [0.3, 0.7]
+"particles.seed" = [1, 2]
+)";
+
+int sh(const std::string& cmd) { return std::system(cmd.c_str()); }
+
+nlohmann::json table(const std::string& file) {
+  std::ifstream in(fs::path(file).parent_path() / "out" / "sweep.json");
+  return nlohmann::json::parse(in)["cases"];
+}
+
+// The table without the wall times, which differ from run to run.
+nlohmann::json results(nlohmann::json cases) {
+  for (auto& c : cases) c.erase("wall_time_s");
+  return cases;
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+TEST_CASE("a sweep's cases are the product of its varied values, the last fastest", "[sweep]") {
+  const std::string file = write_sweep("expand", R"(
+[set]
+simulation.t_end = 0.5
+[vary]
+"contact.friction" = [0.3, 0.7]
+particles.count = { from = 100, to = 300, count = 3 }
+"ramp.angle_deg" = { from = 10.0, to = 11.0, count = 3 }
+)");
+  const sweep::SweepSpec s = sweep::load_sweep(file);
+  REQUIRE(s.vary.size() == 3);
+  CHECK(s.fixed.size() == 1);
+  CHECK(s.fixed[0].key == "simulation.t_end");
+  CHECK(s.vary[1].values == std::vector<std::string>{"100", "200", "300"});
+  CHECK(s.vary[2].values == std::vector<std::string>{"10.0", "10.5", "11.0"});
+  const auto cases = sweep::expand_cases(s);
+  REQUIRE(cases.size() == 18);
+  CHECK(cases[0].name == "case_0000");
+  CHECK(cases[1].parameters[2].value == "10.5");
+  CHECK(cases[3].parameters[1].value == "200");
+  CHECK(cases[17].parameters[0].value == "0.7");
+  CHECK(cases[17].overrides().size() == 4);
+}
+
+TEST_CASE("bad sweep files are refused naming the file and key", "[sweep]") {
+  const auto refused = [](const std::string& body, const std::string& says) {
+    const std::string file = write_sweep("bad", body);
+    try {
+      sweep::load_sweep(file);
+      FAIL("accepted: " << body);
+    } catch (const InputError& e) {
+      CHECK_THAT(e.what(), Catch::Matchers::Contains(file) && Catch::Matchers::Contains(says));
+    }
+  };
+  refused("[vary]\n\"contact.friction\" = []\n", "vary.contact.friction");
+  refused("[vary]\n\"contact.friction\" = 0.3\n", "give a list of values or a range");
+  refused("[vary]\nx = { from = 1, to = 2 }\n", "vary.x");
+  refused("[vary]\nx = { from = 1, to = 2, count = 0 }\n", "vary.x.count");
+  refused("[varry]\n", "unknown table 'varry'");
+}
+
+TEST_CASE("a sweep under mpirun -np 2 gives the same table as the local run", "[sweep]") {
+  const std::string local = write_sweep("local", kTinyCases), mpi = write_sweep("mpi", kTinyCases);
+  REQUIRE(sh(std::string(DRUMROLL_BINARY) + " sweep " + local + " 2>/dev/null") == 0);
+  REQUIRE(sh("OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -np 2 --oversubscribe " +
+             std::string(DRUMROLL_BINARY) + " sweep " + mpi + " 2>/dev/null") == 0);
+  const nlohmann::json a = table(local), b = table(mpi);
+  REQUIRE(a.size() == 4);
+  for (const auto& c : a) CHECK(c["status"] == "completed");
+  CHECK(results(a) == results(b));
+  CHECK(a[0]["contact.friction"] == 0.3);
+  CHECK(a[0]["dissipated_total"].get<double>() > 0);
+  // More friction, more dissipation by shear in the same time.
+  CHECK(a[2]["dissipated_tangential"].get<double>() > a[0]["dissipated_tangential"].get<double>());
+}
+
+TEST_CASE("a sweep killed midway resumes without redoing finished cases", "[sweep]") {
+  const std::string file = write_sweep("killed", kTinyCases);
+  {  // one case at a time, so the kill lands while later cases are still to come
+    std::string text = slurp(file);
+    text.insert(text.find("out = "), "parallel = 1\n");
+    std::ofstream(file) << text;
+  }
+  const fs::path out = fs::path(file).parent_path() / "out";
+  const std::string pidfile = (fs::path(file).parent_path() / "pid").string();
+  REQUIRE(sh("setsid " + std::string(DRUMROLL_BINARY) + " sweep " + file + " >/dev/null 2>&1 & echo $! > " + pidfile) == 0);
+  const fs::path first = out / "case_0000" / "result.json";
+  for (int i = 0; i < 600 && !fs::exists(first); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  REQUIRE(fs::exists(first));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the second case is under way
+  const pid_t group = std::stoi(slurp(pidfile));  // setsid: the sweep leads its own process group
+  ::kill(-group, SIGKILL);                        // the sweep and its running case die at once
+  for (int i = 0; i < 100 && ::kill(-group, 0) == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  REQUIRE_FALSE(fs::exists(out / "case_0003" / "result.json"));
+  const auto first_written = fs::last_write_time(first);
+
+  const std::string log = (fs::path(file).parent_path() / "rerun.log").string();
+  REQUIRE(sh(std::string(DRUMROLL_BINARY) + " sweep " + file + " 2>" + log) == 0);
+  CHECK_THAT(slurp(log), Catch::Matchers::Contains("skips 1 finished case"));
+  CHECK_THAT(slurp(log), !Catch::Matchers::Contains("started case_0000"));
+  CHECK(fs::last_write_time(first) == first_written);
+  for (const auto& c : table(file)) CHECK(c["status"] == "completed");
+}
+
+TEST_CASE("a failed case is reported in the table and does not stop the others", "[sweep]") {
+  const std::string file = write_sweep("failed", R"(
+[set]
+"particles.count" = 100
+"particles.settle_time" = 0.05
+"simulation.t_end" = 0.05
+[vary]
+"contact.friction" = [0.5, -1.0]
+)");
+  REQUIRE(sh(std::string(DRUMROLL_BINARY) + " sweep " + file + " 2>/dev/null") == 0);
+  const nlohmann::json t = table(file);
+  CHECK(t[0]["status"] == "completed");
+  CHECK(t[1]["status"] == "failed");
+  CHECK_THAT(t[1]["message"].get<std::string>(), Catch::Matchers::Contains("contact.friction"));
+  const std::string csv = slurp((fs::path(file).parent_path() / "out" / "sweep.csv").string());
+  CHECK_THAT(csv, Catch::Matchers::Contains("failed"));
+}
+
+TEST_CASE("--emit-slurm writes a job array with one task per case", "[sweep]") {
+  const std::string file = write_sweep("slurm", kTinyCases);
+  REQUIRE(sh(std::string(DRUMROLL_BINARY) + " sweep " + file + " --emit-slurm >/dev/null") == 0);
+  const std::string script = slurp((fs::path(file).parent_path() / "out" / "sweep.slurm").string());
+  CHECK_THAT(script, Catch::Matchers::Contains("#SBATCH --array=0-3"));
+  CHECK_THAT(script, Catch::Matchers::Contains("--case $SLURM_ARRAY_TASK_ID"));
+  CHECK(fs::exists(fs::path(file).parent_path() / "out" / "sweep_table.slurm"));
+}

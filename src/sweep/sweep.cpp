@@ -1,6 +1,5 @@
 #include "sweep/sweep.hpp"
 
-#include <cerrno>
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>

@@ -1,5 +1,6 @@
 #include "sweep/sweep_spec.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -111,8 +112,8 @@ SweepSpec load_sweep(const std::string& file) {
   s.file = file;
   s.name = fs::path(file).stem().string();
   for (const auto& [k, v] : root)
-    if (k != "sweep" && k != "set" && k != "vary")
-      throw InputError(file + ": unknown table '" + std::string(k.str()) + "' (a sweep has [sweep], [set], [vary])");
+    if (k != "sweep" && k != "set" && k != "vary" && k != "case")
+      throw InputError(file + ": unknown table '" + std::string(k.str()) + "' (a sweep has [sweep], [set], [[case]], [vary])");
   const toml::table* sw = root["sweep"].as_table();
   if (!sw) throw InputError(file + ": missing [sweep] with base = \"scenario.toml\"");
   for (const auto& [k, v] : *sw)
@@ -132,32 +133,61 @@ SweepSpec load_sweep(const std::string& file) {
     (std::string(key) == "parallel" ? s.parallel : s.threads_per_case) = static_cast<int>(*n.value<std::int64_t>());
   }
   if (const toml::table* t = root["set"].as_table()) read_fixed(file, *t, "", s.fixed);
+  if (root.contains("case")) {
+    const toml::array* cases = root["case"].as_array();
+    if (!cases || !cases->is_array_of_tables())
+      throw InputError(file + ": key 'case': give linked cases as [[case]] tables");
+    for (const auto& c : *cases) {
+      std::vector<Override> linked;
+      read_fixed(file, *c.as_table(), "", linked);
+      s.linked.push_back(linked);
+    }
+  }
   if (const toml::table* t = root["vary"].as_table()) read_vary(file, *t, "", s.vary);
+  for (const std::string& key : parameter_keys(s))
+    for (const Override& f : s.fixed)
+      if (f.key == key) throw InputError(file + ": key '" + key + "' is both in [set] and varied");
   for (std::size_t i = 0; i < s.vary.size(); ++i)
     for (std::size_t j = 0; j < i; ++j)
       if (s.vary[i].key == s.vary[j].key) throw InputError(file + ": key 'vary." + s.vary[i].key + "' is given twice");
   return s;
 }
 
+std::vector<std::string> parameter_keys(const SweepSpec& spec) {
+  std::vector<std::string> keys;
+  const auto add = [&](const std::string& k) {
+    if (std::find(keys.begin(), keys.end(), k) == keys.end()) keys.push_back(k);
+  };
+  for (const auto& linked : spec.linked)
+    for (const Override& o : linked) add(o.key);
+  for (const Parameter& p : spec.vary) add(p.key);
+  return keys;
+}
+
 std::vector<Case> expand_cases(const SweepSpec& spec) {
-  std::size_t total = 1;
-  for (const Parameter& p : spec.vary) total *= p.values.size();
-  std::vector<Case> cases(total);
-  for (std::size_t i = 0; i < total; ++i) {
-    Case& c = cases[i];
-    c.index = static_cast<int>(i);
-    char name[32];
-    std::snprintf(name, sizeof name, "case_%04zu", i);
-    c.name = name;
-    c.fixed = spec.fixed;
-    std::size_t rest = i;
-    std::vector<Override> params(spec.vary.size());
-    for (std::size_t k = spec.vary.size(); k-- > 0;) {  // the last key varies fastest
-      const Parameter& p = spec.vary[k];
-      params[k] = {p.key, p.values[rest % p.values.size()]};
-      rest /= p.values.size();
+  std::size_t product = 1;
+  for (const Parameter& p : spec.vary) product *= p.values.size();
+  const std::vector<std::vector<Override>> groups = spec.linked.empty() ? std::vector<std::vector<Override>>{{}} : spec.linked;
+  std::vector<Case> cases;
+  for (const auto& group : groups) {
+    for (std::size_t i = 0; i < product; ++i) {
+      Case c;
+      c.index = static_cast<int>(cases.size());
+      char name[32];
+      std::snprintf(name, sizeof name, "case_%04d", c.index);
+      c.name = name;
+      c.fixed = spec.fixed;
+      c.parameters = group;
+      std::size_t rest = i;
+      std::vector<Override> varied(spec.vary.size());
+      for (std::size_t k = spec.vary.size(); k-- > 0;) {  // the last key varies fastest
+        const Parameter& p = spec.vary[k];
+        varied[k] = {p.key, p.values[rest % p.values.size()]};
+        rest /= p.values.size();
+      }
+      c.parameters.insert(c.parameters.end(), varied.begin(), varied.end());
+      cases.push_back(c);
     }
-    c.parameters = params;
   }
   return cases;
 }

@@ -1,7 +1,9 @@
 #pragma once
-// A parameter sweep: a base scenario, overrides every case shares, and the keys to vary (lists or
-// ranges). The cases are the Cartesian product of the varied values, in file order (the last key
-// varies fastest), so case i names the same parameters on every machine and every rerun.
+// A parameter sweep: a base scenario, overrides every case shares, linked cases (several keys
+// changing together, e.g. grain count and size at a fixed fill mass) and the keys to vary (lists
+// or ranges). The cases are the Cartesian product of the varied values, keys in sorted order (as
+// TOML tables are unordered) with the last key varying fastest, so case i names the same
+// parameters on every machine and every rerun.
 #include <string>
 #include <vector>
 
@@ -20,6 +22,7 @@ struct SweepSpec {
   std::string base_scenario;  // resolved path
   std::string out_dir;        // one folder per case inside
   std::vector<Override> fixed;
+  std::vector<std::vector<Override>> linked;  // [[case]] tables: values that change together
   std::vector<Parameter> vary;
   int parallel = 0;           // cases at once on this machine (0: from the core count)
   int threads_per_case = 0;   // OpenMP threads of each case (0: cores / parallel)
@@ -35,6 +38,9 @@ struct Case {
 
 // Throws InputError naming the file and key for bad input.
 SweepSpec load_sweep(const std::string& file);
+// Each [[case]] (or none) times the product of [vary]; the [vary] values change fastest.
 std::vector<Case> expand_cases(const SweepSpec& spec);
+// The keys that differ between cases: those of the [[case]] tables, then those of [vary].
+std::vector<std::string> parameter_keys(const SweepSpec& spec);
 
 }  // namespace drumroll::sweep

@@ -42,17 +42,18 @@ void write_table(const SweepSpec& spec, const std::vector<Case>& cases, const st
   }
   fs::create_directories(spec.out_dir);
   nlohmann::json keys = nlohmann::json::array();
-  for (const Parameter& p : spec.vary) keys.push_back(p.key);
+  for (const std::string& k : parameter_keys(spec)) keys.push_back(k);
   const nlohmann::json doc = {{"sweep", spec.file}, {"base", spec.base_scenario}, {"parameters", keys}, {"cases", table}};
   std::ofstream(spec.out_dir + "/sweep.json") << doc.dump(2) << "\n";
   std::ofstream csv(spec.out_dir + "/sweep.csv");
   csv << "case,name";
-  for (const Parameter& p : spec.vary) csv << "," << p.key;
+  const std::vector<std::string> params = parameter_keys(spec);
+  for (const std::string& k : params) csv << "," << k;
   for (const char* k : kResultColumns) csv << "," << k;
   csv << "\n";
   for (const nlohmann::json& row : table) {
     csv << row["case"].dump() << "," << row["name"].get<std::string>();
-    for (const Parameter& p : spec.vary) csv << "," << csv_field(row[p.key]);
+    for (const std::string& k : params) csv << "," << csv_field(row.value(k, nlohmann::json()));
     for (const char* k : kResultColumns) csv << "," << csv_field(row[k]);
     csv << "\n";
   }

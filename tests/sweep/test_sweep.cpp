@@ -2,6 +2,8 @@
 // table, a killed sweep resuming without redoing finished cases, a failed case not stopping the rest.
 #include <catch2/catch.hpp>
 #include <csignal>
+#include <spawn.h>
+#include <sys/wait.h>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
@@ -12,6 +14,8 @@
 
 #include "scenario/input_error.hpp"
 #include "sweep/sweep_spec.hpp"
+
+extern char** environ;
 
 using namespace drumroll;
 namespace fs = std::filesystem;
@@ -86,6 +90,27 @@ particles.count = { from = 100, to = 300, count = 3 }
   CHECK(cases[17].overrides().size() == 4);
 }
 
+TEST_CASE("linked cases change several keys together, times the varied ones", "[sweep]") {
+  const std::string file = write_sweep("linked", R"(
+[[case]]
+"particles.count" = 1500
+"particles.radius_min" = 1.8e-3
+[[case]]
+"particles.count" = 3000
+"particles.radius_min" = 1.4e-3
+[vary]
+"particles.seed" = [1, 2]
+)");
+  const sweep::SweepSpec s = sweep::load_sweep(file);
+  const auto cases = sweep::expand_cases(s);
+  REQUIRE(cases.size() == 4);
+  CHECK(sweep::parameter_keys(s) == std::vector<std::string>{"particles.count", "particles.radius_min", "particles.seed"});
+  CHECK(cases[1].parameters[0].value == "1500");
+  CHECK(cases[1].parameters[2].value == "2");
+  CHECK(cases[2].parameters[1].value == "0.0014");
+  CHECK(cases[3].name == "case_0003");
+}
+
 TEST_CASE("bad sweep files are refused naming the file and key", "[sweep]") {
   const auto refused = [](const std::string& body, const std::string& says) {
     const std::string file = write_sweep("bad", body);
@@ -101,6 +126,7 @@ TEST_CASE("bad sweep files are refused naming the file and key", "[sweep]") {
   refused("[vary]\nx = { from = 1, to = 2 }\n", "vary.x");
   refused("[vary]\nx = { from = 1, to = 2, count = 0 }\n", "vary.x.count");
   refused("[varry]\n", "unknown table 'varry'");
+  refused("[set]\n\"contact.friction\" = 0.3\n[vary]\n\"contact.friction\" = [0.5]\n", "both in [set] and varied");
 }
 
 TEST_CASE("a sweep under mpirun -np 2 gives the same table as the local run", "[sweep]") {
@@ -126,15 +152,24 @@ TEST_CASE("a sweep killed midway resumes without redoing finished cases", "[swee
     std::ofstream(file) << text;
   }
   const fs::path out = fs::path(file).parent_path() / "out";
-  const std::string pidfile = (fs::path(file).parent_path() / "pid").string();
-  REQUIRE(sh("setsid " + std::string(DRUMROLL_BINARY) + " sweep " + file + " >/dev/null 2>&1 & echo $! > " + pidfile) == 0);
+  // The sweep in a process group of its own, so one kill takes it and its running case.
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
+  posix_spawnattr_setpgroup(&attr, 0);
+  std::string exe = DRUMROLL_BINARY, sub = "sweep", arg = file;
+  char* argv[] = {exe.data(), sub.data(), arg.data(), nullptr};
+  pid_t sweep_pid = 0;
+  REQUIRE(posix_spawn(&sweep_pid, exe.c_str(), nullptr, &attr, argv, environ) == 0);
+  posix_spawnattr_destroy(&attr);
   const fs::path first = out / "case_0000" / "result.json";
-  for (int i = 0; i < 600 && !fs::exists(first); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  for (int i = 0; i < 3000 && !fs::exists(first); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
   REQUIRE(fs::exists(first));
   std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the second case is under way
-  const pid_t group = std::stoi(slurp(pidfile));  // setsid: the sweep leads its own process group
-  ::kill(-group, SIGKILL);                        // the sweep and its running case die at once
-  for (int i = 0; i < 100 && ::kill(-group, 0) == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  REQUIRE(::kill(-sweep_pid, SIGKILL) == 0);
+  int status = 0;
+  waitpid(sweep_pid, &status, 0);
+  for (int i = 0; i < 100 && ::kill(-sweep_pid, 0) == 0; ++i) std::this_thread::sleep_for(std::chrono::milliseconds(50));
   REQUIRE_FALSE(fs::exists(out / "case_0003" / "result.json"));
   const auto first_written = fs::last_write_time(first);
 

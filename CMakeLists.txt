@@ -55,9 +55,10 @@ target_compile_definitions(drumroll_tests PRIVATE
 add_dependencies(drumroll_tests drumroll)
 include(${CMAKE_CURRENT_SOURCE_DIR}/tests/tests.cmake)
 
-file(GLOB DRUMROLL_BENCH CONFIGURE_DEPENDS bench/*.cpp)
+file(GLOB DRUMROLL_BENCH CONFIGURE_DEPENDS bench/*.cpp validation/checks/*.cpp)
 foreach(src ${DRUMROLL_BENCH})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE drumroll_core CLI11::CLI11)
+  target_compile_definitions(${name} PRIVATE DRUMROLL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endforeach()

@@ -115,6 +115,10 @@ nlohmann::json finish_case(const CaseJob& job, int wait_status) {
                           "dissipated_rigid", "balance_error", "system_balance_error"})
       r[k] = e.value(k, nlohmann::json());
     r["run_wall_time_s"] = s.value("total_wall_time_s", nlohmann::json());
+    // Where the container is at the end: the stopping distance of a run that ends rocking.
+    const nlohmann::json c = s.value("container", nlohmann::json::object());
+    r["final_x_m"] = c.value("final_x", nlohmann::json());
+    r["final_speed"] = c.value("final_speed", nlohmann::json());
   }
   write_json_atomically(job.dir + "/result.json", r);
   return r;

@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """Markdown table of a fill x friction sweep: stopping distance and time, mean and standard
-deviation over seeds, and how many seeds stopped; for every case also where the container is at
-the end of the run and how fast it still moves (a container that ends rocking about its rest
-point never meets the stop criterion, but its final position is where it comes to rest).
+deviation over seeds, and how many seeds stopped. A container whose fill has locked ends rocking
+about a rest point without meeting the stop criterion, so for every case the table also gives the
+centre of its motion over the last second (mean x) and the rocking amplitude there (half the
+range of x).
 
 Usage: /usr/bin/python3 validation/fill_table.py SWEEP_DIR   (prints the table)
 """
@@ -11,6 +12,7 @@ import os
 import sys
 from collections import defaultdict
 
+import h5py
 import numpy as np
 
 
@@ -23,11 +25,15 @@ def main():
             with open(os.path.join(sys.argv[1], c["name"], "summary.json")) as f:
                 box = json.load(f).get("container", {})
             c["final_x_m"], c["final_speed"] = box.get("final_x"), box.get("final_speed")
+            with h5py.File(os.path.join(sys.argv[1], c["name"], "run.h5"), "r") as f:
+                t, x = f["/series/t"][:], f["/series/container_x"][:]
+            last = t > t[-1] - 1.0
+            c["centre_m"], c["amplitude_m"] = float(np.mean(x[last])), float(np.ptp(x[last]) / 2)
         except OSError:
             pass
         groups[(c["particles.count"], c["contact.friction"])].append(c)
-    print("| grains | friction | stopped | stopping distance [m] | stop time [s] | position at the end [m] | "
-          "speed at the end [m/s] | dissipated [J] | tangential share | wall time [s] |")
+    print("| grains | friction | stopped | stopping distance [m] | stop time [s] | centre of the last second [m] | "
+          "rocking amplitude [m] | dissipated [J] | tangential share | wall time [s] |")
     print("|---|---|---|---|---|---|---|---|---|---|")
     for (n, mu), cs in sorted(groups.items()):
         stopped = [c for c in cs if isinstance(c.get("stopping_distance_m"), (int, float))]
@@ -39,7 +45,7 @@ def main():
             return f"{np.mean(v):{fmt}} ± {np.std(v, ddof=1):{fmt}}" if len(v) > 1 else f"{v[0]:{fmt}}"
 
         print(f"| {n} | {mu} | {len(stopped)}/{len(cs)} | {ms('stopping_distance_m', stopped, '.3f')} | "
-              f"{ms('stop_time_s', stopped, '.2f')} | {ms('final_x_m', cs, '.3f')} | {ms('final_speed', cs, '.4f')} | "
+              f"{ms('stop_time_s', stopped, '.2f')} | {ms('centre_m', cs, '.3f')} | {ms('amplitude_m', cs, '.4f')} | "
               f"{ms('dissipated_total', cs, '.4f')} | "
               f"{ms('tangential_share', cs, '.3f')} | {ms('wall_time_s', cs, '.0f')} |")
 

@@ -62,6 +62,9 @@ def main():
             print(f"{c['name']}: {c['status']} {c.get('message', '')}", file=sys.stderr)
             continue
         c["peak_time_s"], centre = from_series(os.path.join(sweep_dir, c["name"]))
+        with open(os.path.join(sweep_dir, c["name"], "summary.json")) as f:
+            summary = json.load(f)
+        c["particle_steps"] = summary["steps"] * summary["particles"]
         c["distance_m"] = c["stopping_distance_m"] if c.get("stopping_distance_m") is not None else centre
         key, value = setting(c)
         if key == "simulation.dt_fraction" and value == BASE[key]:
@@ -82,9 +85,9 @@ def main():
             continue
         ref = settings[ref_value]
         lines += [f"## {label}", "",
-                  "| setting | wall time [s] | distance [m] | error | stop time [s] | error | "
+                  "| setting | wall time [s] | particle-steps | distance [m] | error | stop time [s] | error | "
                   "dissipated [J] | error | tangential share | error | peak time [s] | error |",
-                  "|---|---|---|---|---|---|---|---|---|---|---|---|"]
+                  "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
         xs, ys = [], []
         for value in sorted(settings):
             c = settings[value]
@@ -98,18 +101,18 @@ def main():
 
             tag = " (ref)" if value == ref_value else ""
             lines.append(
-                f"| {value}{tag} | {c['wall_time_s']:.0f} | {fmt(c.get('distance_m'), '.4f')} | {rel('distance_m')} | "
+                f"| {value}{tag} | {c['wall_time_s']:.0f} | {c['particle_steps']:.3g} | {fmt(c.get('distance_m'), '.4f')} | {rel('distance_m')} | "
                 f"{fmt(c.get('stop_time_s'), '.3f')} | {rel('stop_time_s')} | {c['dissipated_total']:.5f} | {rel('dissipated_total')} | "
                 f"{c['tangential_share']:.3f} | {c['tangential_share'] - ref['tangential_share']:+.3f} | "
                 f"{c['peak_time_s']:.3f} | {c['peak_time_s'] - ref['peak_time_s']:+.3f} s |")
             if value != ref_value:
-                xs.append(c["wall_time_s"])
+                xs.append(c["particle_steps"])
                 ys.append(100 * abs(c["distance_m"] - ref["distance_m"]) / ref["distance_m"])
                 ax.annotate(str(value), (xs[-1], ys[-1]), fontsize=7, xytext=(3, 3), textcoords="offset points")
         lines.append("")
         ax.plot(xs, ys, "o", color=f"C{i}", label=label)
     ax.set_xscale("log")
-    ax.set_xlabel("wall time per run [s] (1 thread)")
+    ax.set_xlabel("cost: particle-steps per run (wall time = this / throughput)")
     ax.set_ylabel("error in the distance travelled [%]")
     ax.set_title("quick scene: error vs cost, one knob at a time", fontsize=9)
     ax.grid(alpha=0.3, which="both")

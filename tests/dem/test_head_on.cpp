@@ -4,6 +4,7 @@
 #include <cmath>
 #include <functional>
 
+#include "dem/contact_closed_form.hpp"
 #include "dem/world.hpp"
 
 using namespace drumroll;
@@ -15,16 +16,7 @@ struct Impact {
   double restitution = 0, duration = 0, max_overlap = 0;
 };
 
-struct Oscillator {  // closed form for m* and the contact law
-  double w0, zeta, wd;
-  Oscillator(const ContactLaw& law, double m_eff)
-      : w0(std::sqrt(law.k_n / m_eff)), zeta(law.damping_ratio), wd(w0 * std::sqrt(1 - zeta * zeta)) {}
-  double duration() const { return kPi / wd; }
-  double max_overlap(double v0) const {
-    const double tm = std::atan2(std::sqrt(1 - zeta * zeta), zeta) / wd;
-    return v0 / wd * std::exp(-zeta * w0 * tm) * std::sin(wd * tm);
-  }
-};
+using Oscillator = LinearContactOscillator;
 
 constexpr double kRadius = 0.6e-3, kDensity = 1600, kSpeed = 0.2;
 

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "coupling/motion_factory.hpp"
+#include "dem/contact_closed_form.hpp"
 #include "dem/time_step.hpp"
 #include "dem/world.hpp"
 #include "run/scene.hpp"
@@ -93,11 +94,10 @@ void head_on(std::vector<Row>& rows, bool plane) {
         b.position = Vec3(kR + 1e-7, 0, 0), b.velocity = Vec3(-v0 / 2, 0, 0);
         p.add_sphere(a), p.add_sphere(b);
       }
-      const double m_eff = plane ? p.props.mass[0] : 0.5 * p.props.mass[0];
-      const double w0 = std::sqrt(law.k_n / m_eff), z = law.damping_ratio, wd = w0 * std::sqrt(1 - z * z);
+      const LinearContactOscillator osc(law, plane ? p.props.mass[0] : 0.5 * p.props.mass[0]);
       WorldSettings ws;
       ws.gravity = Vec3::Zero();
-      ws.dt = coarse ? 0.05 * critical_step(p, law) : kPi / wd / 200;
+      ws.dt = coarse ? 0.05 * critical_step(p, law) : osc.duration() / 200;
       std::vector<Wall> walls;
       if (plane) walls.push_back(make_plane_wall(Vec3::Zero(), Vec3::UnitY()));
       World w(std::move(p), walls, law, law, ws);
@@ -108,10 +108,9 @@ void head_on(std::vector<Row>& rows, bool plane) {
       measured[coarse][0] = plane ? v[0].y() / v0 : (v[1].x() - v[0].x()) / v0;
       measured[coarse][1] = steps * ws.dt;
       measured[coarse][2] = overlap;
-      steps_label[coarse] = std::to_string(static_cast<int>(std::lround(kPi / wd / ws.dt))) + " steps/contact";
+      steps_label[coarse] = std::to_string(static_cast<int>(std::lround(osc.duration() / ws.dt))) + " steps/contact";
       if (coarse == 0) {
-        const double tm = std::atan2(std::sqrt(1 - z * z), z) / wd;
-        const double expected[3] = {e, kPi / wd, v0 / wd * std::exp(-z * w0 * tm) * std::sin(wd * tm)};
+        const double expected[3] = {e, osc.duration(), osc.max_overlap(v0)};
         const char* names[3] = {"restitution", "contact duration [s]", "max overlap [m]"};
         for (int q = 0; q < 3; ++q) rows.push_back({std::string(plane ? "sphere-plane" : "sphere-sphere") + " head-on, e = " + g4(e), names[q], expected[q], 0, 0, "", ""});
       }

@@ -28,7 +28,7 @@ pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 find_package(MPI COMPONENTS CXX)
 
 file(GLOB_RECURSE DRUMROLL_SOURCES CONFIGURE_DEPENDS
-  src/dem/*.cpp src/io/*.cpp src/scenario/*.cpp src/rigid/*.cpp src/coupling/*.cpp src/run/*.cpp src/sweep/*.cpp)
+  src/dem/*.cpp src/restart/*.cpp src/io/*.cpp src/scenario/*.cpp src/rigid/*.cpp src/coupling/*.cpp src/run/*.cpp src/sweep/*.cpp)
 add_library(drumroll_core STATIC ${DRUMROLL_SOURCES})
 target_include_directories(drumroll_core PUBLIC src ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(drumroll_core PUBLIC DRUMROLL_VERSION="${PROJECT_VERSION}")

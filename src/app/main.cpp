@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "restart/state_archive.hpp"
 #include "run/run.hpp"
 #include "scenario/input_error.hpp"
 #include "scenario/scenario.hpp"
@@ -27,7 +28,7 @@ std::vector<drumroll::Override> parse_overrides(const std::vector<std::string>& 
 int main(int argc, char** argv) {
   CLI::App app{"drumroll: DEM solver for tumbling granular-flow dampers"};
   app.require_subcommand(1);
-  std::string scenario, out_dir;
+  std::string scenario, out_dir, resume_dir;
   std::vector<std::string> sets;
   int threads = 0;
   bool profile = false, quiet = false;
@@ -39,6 +40,9 @@ int main(int argc, char** argv) {
   run->add_option("--threads", threads, "OpenMP threads (default: all cores)");
   run->add_flag("--profile", profile, "print where the time went, by phase");
   run->add_flag("--quiet", quiet, "no progress lines");
+  run->add_option("--resume", resume_dir,
+                  "continue the run in this folder from its checkpoint.h5 (same scenario and --set; "
+                  "simulation.t_end and [output] may change)");
 
   CLI::App* check = app.add_subcommand("check", "validate a scenario without running it");
   check->add_option("scenario", scenario, "scenario file (TOML)")->required();
@@ -79,8 +83,16 @@ int main(int argc, char** argv) {
     }
     drumroll::RunOptions opt;
     opt.out_dir = out_dir, opt.threads = threads, opt.profile = profile, opt.quiet = quiet;
+    opt.resume_dir = resume_dir;
+    if (!resume_dir.empty() && !out_dir.empty() &&
+        std::filesystem::weakly_canonical(resume_dir) != std::filesystem::weakly_canonical(out_dir))
+      throw drumroll::InputError("--resume " + resume_dir + " --out " + out_dir +
+                                 ": a resumed run appends to the folder it resumes; drop --out");
     return drumroll::run_scenario(s, opt).exit_code();
   } catch (const drumroll::InputError& e) {
+    std::cerr << "drumroll: error: " << e.what() << "\n";
+    return 2;
+  } catch (const drumroll::restart::CheckpointError& e) {
     std::cerr << "drumroll: error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

@@ -47,4 +47,41 @@ void ContainerLog::write_kinematics_csv(const std::string& path) const {
   }
 }
 
+namespace {
+std::vector<double> sample_values(const ContainerSample& c) {
+  return {c.x, c.y, c.angle, c.vx, c.vy, c.omega, c.kinetic, c.potential, c.dissipated_rigid, c.work_on_container, c.work_by_driver};
+}
+ContainerSample sample_from(const std::vector<double>& v) {
+  if (v.size() != 11) throw restart::CheckpointError("checkpoint entry 'log.last' has the wrong length");
+  ContainerSample c;
+  c.x = v[0], c.y = v[1], c.angle = v[2], c.vx = v[3], c.vy = v[4], c.omega = v[5];
+  c.kinetic = v[6], c.potential = v[7], c.dissipated_rigid = v[8], c.work_on_container = v[9], c.work_by_driver = v[10];
+  return c;
+}
+}  // namespace
+
+void ContainerLog::save_state(restart::StateArchive& a) const {
+  std::vector<double> rows;
+  for (const auto& r : csv_) rows.insert(rows.end(), r.begin(), r.end());
+  a.put("log.csv", rows);
+  a.put("log.next_csv", next_csv_);
+  a.put("log.below_since", below_since_), a.put("log.stop_time", stop_time_);
+  a.put("log.stop_x", stop_x_), a.put("log.foot_time", foot_time_);
+  a.put("log.last", sample_values(last_));
+  a.put("log.last_t", last_t_);
+  a.put("log.max_speed", max_speed_);
+}
+
+void ContainerLog::restore_state(const restart::StateArchive& a) {
+  const auto& rows = a.real_array("log.csv");
+  csv_.clear();
+  for (std::size_t k = 0; k + 3 < rows.size(); k += 4) csv_.push_back({rows[k], rows[k + 1], rows[k + 2], rows[k + 3]});
+  next_csv_ = a.real("log.next_csv");
+  below_since_ = a.optional_real("log.below_since"), stop_time_ = a.optional_real("log.stop_time");
+  stop_x_ = a.optional_real("log.stop_x"), foot_time_ = a.optional_real("log.foot_time");
+  last_ = sample_from(a.real_array("log.last"));
+  last_t_ = a.real("log.last_t");
+  max_speed_ = a.real("log.max_speed");
+}
+
 }  // namespace drumroll::coupling

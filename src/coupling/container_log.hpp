@@ -7,6 +7,7 @@
 
 #include "coupling/container_motion.hpp"
 #include "io/run_output.hpp"
+#include "restart/state_archive.hpp"
 #include "scenario/scenario.hpp"
 
 namespace drumroll::coupling {
@@ -24,6 +25,9 @@ class ContainerLog {
   const ContainerSample& last() const { return last_; }
   double max_speed() const { return max_speed_; }
   std::optional<double> foot_time() const { return foot_time_; }
+
+  void save_state(restart::StateArchive& a) const;
+  void restore_state(const restart::StateArchive& a);
 
   static constexpr double kCsvInterval = 0.02;  // [s], as the paper's measured trace
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "dem/world.hpp"
+#include "restart/state_archive.hpp"
 
 namespace drumroll::coupling {
 
@@ -31,6 +32,9 @@ class ContainerMotion {
   virtual double inertia() const = 0;  // about its axis [kg m^2]
   // Non-empty once the run cannot go on (the container left the floor, the trace ended).
   virtual std::string end_reason() const { return {}; }
+  // Checkpoints: the motion's own state. restore_state() is called after World::restore_state().
+  virtual void save_state(restart::StateArchive& a) const = 0;
+  virtual void restore_state(const restart::StateArchive& a) = 0;
 };
 
 }  // namespace drumroll::coupling

@@ -91,6 +91,61 @@ ContainerSample FreeRolling::sample() const {
   return c;
 }
 
+namespace {
+void put_rigid(restart::StateArchive& a, const std::string& k, const rigid::RigidState& s) {
+  a.put(k + ".axis", s.axis), a.put(k + ".com", s.com), a.put(k + ".com_velocity", s.com_velocity);
+  a.put(k + ".angle", s.angle), a.put(k + ".omega", s.omega);
+}
+rigid::RigidState get_rigid(const restart::StateArchive& a, const std::string& k) {
+  rigid::RigidState s;
+  s.axis = a.vec3(k + ".axis"), s.com = a.vec3(k + ".com"), s.com_velocity = a.vec3(k + ".com_velocity");
+  s.angle = a.real(k + ".angle"), s.omega = a.real(k + ".omega");
+  return s;
+}
+}  // namespace
+
+void FreeRolling::save_state(restart::StateArchive& a) const {
+  const rigid::RampWorld::BodyState b = rigid_->body_state();
+  std::vector<double> basis(b.basis.data(), b.basis.data() + 9);
+  a.put("free.bullet.origin", b.origin), a.put("free.bullet.basis", basis);
+  a.put("free.bullet.linear_velocity", b.linear_velocity), a.put("free.bullet.angular_velocity", b.angular_velocity);
+  a.put("free.bullet.angle", b.angle), a.put("free.bullet.wrapped", b.wrapped);
+  a.put_ints("free.bullet.contacts", b.contacts);
+  put_rigid(a, "free.before", before_), put_rigid(a, "free.after", after_);
+  a.put_int("free.in_block", in_block_), a.put_int("free.loads", loads_), a.put_int("free.substeps", substeps_);
+  a.put("free.load_force", load_force_), a.put("free.load_torque", load_torque_), a.put("free.impulse", impulse_);
+  a.put("free.dissipated_rigid", dissipated_rigid_), a.put("free.work_on_container", work_on_container_);
+  a.put("free.fraction", fraction_);
+}
+
+void FreeRolling::restore_state(const restart::StateArchive& a) {
+  if (a.integer("free.substeps") != substeps_)
+    throw restart::CheckpointError("the checkpoint was written with motion.substeps = " +
+                                   std::to_string(a.integer("free.substeps")));
+  rigid::RampWorld::BodyState b;
+  b.origin = a.vec3("free.bullet.origin");
+  const auto& basis = a.real_array("free.bullet.basis");
+  if (basis.size() != 9) throw restart::CheckpointError("checkpoint entry 'free.bullet.basis' is not 3 x 3");
+  std::copy(basis.begin(), basis.end(), b.basis.data());
+  b.linear_velocity = a.vec3("free.bullet.linear_velocity"), b.angular_velocity = a.vec3("free.bullet.angular_velocity");
+  b.angle = a.real("free.bullet.angle"), b.wrapped = a.real("free.bullet.wrapped");
+  b.contacts = a.int_array("free.bullet.contacts");
+  before_ = get_rigid(a, "free.before"), after_ = get_rigid(a, "free.after");
+  // A fresh Bullet world, so nothing of the one built for t = 0 lingers; the start pose given
+  // here is replaced at once by the saved body and contacts.
+  const rigid::ContainerBody body = rigid_->body();
+  rigid_ = std::make_unique<rigid::RampWorld>(ramp_, body, gravity_, substeps_ * dt_, before_.axis, before_.angle);
+  try {
+    rigid_->set_body_state(b);
+  } catch (const std::exception& e) {
+    throw restart::CheckpointError(std::string("cannot restore the container's Bullet state: ") + e.what());
+  }
+  in_block_ = static_cast<int>(a.integer("free.in_block")), loads_ = static_cast<int>(a.integer("free.loads"));
+  load_force_ = a.vec3("free.load_force"), load_torque_ = a.vec3("free.load_torque"), impulse_ = a.vec3("free.impulse");
+  dissipated_rigid_ = a.real("free.dissipated_rigid"), work_on_container_ = a.real("free.work_on_container");
+  fraction_ = a.real("free.fraction");
+}
+
 std::string FreeRolling::end_reason() const {
   if (after_.axis.x() > ramp_.floor_length) {
     std::ostringstream o;

@@ -21,6 +21,8 @@ class FreeRolling : public ContainerMotion {
   std::string mode() const override { return "free"; }
   double mass() const override { return empty_mass_; }
   double inertia() const override { return empty_inertia_; }
+  void save_state(restart::StateArchive& a) const override;
+  void restore_state(const restart::StateArchive& a) override;
   std::string end_reason() const override;
 
   // Total impulse the container received from the grains (for the action-reaction test) [N s].

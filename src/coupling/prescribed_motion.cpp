@@ -47,4 +47,15 @@ ContainerSample PrescribedMotion::sample() const {
   return c;
 }
 
+void PrescribedMotion::save_state(restart::StateArchive& a) const {
+  a.put("prescribed.t", t_);
+  a.put("prescribed.work_on_container", work_on_container_);
+}
+
+void PrescribedMotion::restore_state(const restart::StateArchive& a) {
+  // The wall's pose and twist came back with the world; the trace gives everything else.
+  t_ = a.real("prescribed.t");
+  work_on_container_ = a.real("prescribed.work_on_container");
+}
+
 }  // namespace drumroll::coupling

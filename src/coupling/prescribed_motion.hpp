@@ -16,6 +16,8 @@ class PrescribedMotion : public ContainerMotion {
   std::string mode() const override { return "prescribed"; }
   double mass() const override { return mass_; }
   double inertia() const override { return inertia_; }
+  void save_state(restart::StateArchive& a) const override;
+  void restore_state(const restart::StateArchive& a) override;
   std::string end_reason() const override { return {}; }
 
  private:

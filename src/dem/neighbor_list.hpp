@@ -35,6 +35,9 @@ class NeighborList {
   std::vector<std::int32_t> slab_start;  // particles of slab s: [slab_start[s], slab_start[s+1])
 
   const CellGrid& grid() const { return grid_; }
+  // Checkpoints: the positions the list was built at, which closing_bound() measures from.
+  const std::vector<Vec3>& positions_at_build() const { return x_at_build_; }
+  void restore_positions_at_build(std::vector<Vec3> x) { x_at_build_ = std::move(x); }
 
  private:
   CellGrid grid_;

@@ -15,6 +15,7 @@
 #include "dem/profile.hpp"
 #include "dem/superquadric_contact.hpp"
 #include "dem/wall.hpp"
+#include "restart/state_archive.hpp"
 
 namespace drumroll::dem {
 
@@ -29,6 +30,10 @@ struct WorldSettings {
   Vec3 gravity = Vec3(0, -9.81, 0);   // [m/s^2]
   double skin = 0.0;                  // neighbour-list skin [m]
 };
+
+class World;
+// The grains of a checkpoint (World::save_state), in the order they were saved.
+Particles restore_particles(const restart::StateArchive& a);
 
 class World {
  public:
@@ -74,6 +79,11 @@ class World {
   double max_overlap_ratio() const;
   // Super-quadric contact solves that failed (reported, never returned as NaN).
   std::int64_t contact_failures() const { return sq_failures_.load(); }
+
+  // Checkpoints (world_state.cpp): everything step() depends on, down to the neighbour lists and
+  // the staleness bookkeeping, so a restored world continues bit for bit as the saved one would.
+  void save_state(restart::StateArchive& a) const;
+  void restore_state(const restart::StateArchive& a);
 
   const Profile& profile() const { return profile_; }
   Profile& profile() { return profile_; }  // drivers time their own phases into it

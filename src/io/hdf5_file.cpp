@@ -90,6 +90,32 @@ std::vector<double> read_doubles(hid_t loc, const std::string& name, std::size_t
   return out;
 }
 
+std::vector<long long> read_ints(hid_t loc, const std::string& name) {
+  H5Handle ds(checked(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), "open dataset " + name), H5Dclose);
+  H5Handle space(H5Dget_space(ds.get()), H5Sclose);
+  if (H5Sget_simple_extent_ndims(space.get()) != 1) throw std::runtime_error("HDF5: dataset " + name + " is not 1-D");
+  hsize_t n = 0;
+  H5Sget_simple_extent_dims(space.get(), &n, nullptr);
+  std::vector<long long> out(n);
+  if (n > 0) check(H5Dread(ds.get(), H5T_NATIVE_LLONG, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), "read " + name);
+  return out;
+}
+
+std::vector<std::string> member_names(hid_t group) {
+  H5G_info_t info;
+  check(H5Gget_info(group, &info), "group info");
+  std::vector<std::string> names;
+  for (hsize_t i = 0; i < info.nlinks; ++i) {
+    const ssize_t len = H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
+    if (len < 0) throw std::runtime_error("HDF5: cannot list a group");
+    std::string name(static_cast<std::size_t>(len) + 1, '\0');
+    H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, i, name.data(), name.size(), H5P_DEFAULT);
+    name.resize(static_cast<std::size_t>(len));
+    names.push_back(name);
+  }
+  return names;
+}
+
 void write_attribute(hid_t loc, const std::string& name, double value) {
   H5Handle space(H5Screate(H5S_SCALAR), H5Sclose);
   H5Handle a(checked(H5Acreate2(loc, name.c_str(), H5T_NATIVE_DOUBLE, space.get(), H5P_DEFAULT, H5P_DEFAULT),
@@ -131,6 +157,19 @@ AppendableSeries::AppendableSeries(hid_t loc, const std::string& name) {
   H5Pset_chunk(plist.get(), 1, chunk);
   dataset_ = H5Handle(checked(H5Dcreate2(loc, name.c_str(), H5T_NATIVE_DOUBLE, space.get(), H5P_DEFAULT,
                                          plist.get(), H5P_DEFAULT), "create series " + name), H5Dclose);
+}
+
+AppendableSeries::AppendableSeries(hid_t loc, const std::string& name, std::size_t keep) {
+  dataset_ = H5Handle(checked(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), "open series " + name), H5Dclose);
+  H5Handle space(H5Dget_space(dataset_.get()), H5Sclose);
+  hsize_t n = 0;
+  H5Sget_simple_extent_dims(space.get(), &n, nullptr);
+  if (n < keep)
+    throw std::runtime_error("series " + name + " has " + std::to_string(n) + " values, the checkpoint expects " +
+                             std::to_string(keep));
+  const hsize_t size[1] = {keep};
+  check(H5Dset_extent(dataset_.get(), size), "truncate series " + name);
+  size_ = keep;
 }
 
 void AppendableSeries::append(const std::vector<double>& values) {

@@ -36,6 +36,9 @@ bool exists(hid_t loc, const std::string& path);
 void write_matrix(hid_t loc, const std::string& name, const double* data, std::size_t rows,
                   std::size_t cols);
 void write_ints(hid_t loc, const std::string& name, const std::vector<long long>& data);
+std::vector<long long> read_ints(hid_t loc, const std::string& name);
+// Names of the links (datasets, groups) directly inside a group, in name order.
+std::vector<std::string> member_names(hid_t group);
 std::vector<double> read_doubles(hid_t loc, const std::string& name, std::size_t& rows,
                                  std::size_t& cols);
 void write_attribute(hid_t loc, const std::string& name, double value);
@@ -47,6 +50,9 @@ std::string read_attribute_string(hid_t loc, const std::string& name);
 class AppendableSeries {
  public:
   AppendableSeries(hid_t loc, const std::string& name);
+  // Opens an existing series and cuts it back to its first `keep` values (a resumed run goes on
+  // from there); throws if it holds fewer.
+  AppendableSeries(hid_t loc, const std::string& name, std::size_t keep);
   void append(const std::vector<double>& values);
   std::size_t size() const { return size_; }
 

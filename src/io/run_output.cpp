@@ -9,8 +9,21 @@ namespace drumroll::io {
 namespace fs = std::filesystem;
 
 AppendableTable::AppendableTable(hid_t file, const std::string& group, const std::vector<std::string>& columns)
-    : group_(create_group(file, group)), columns_(columns), buffer_(columns.size()) {
+    : name_(group), group_(create_group(file, group)), columns_(columns), buffer_(columns.size()) {
   for (const auto& c : columns) series_.push_back(std::make_unique<AppendableSeries>(group_.get(), c));
+}
+
+AppendableTable::AppendableTable(hid_t file, const std::string& group, const std::vector<std::string>& columns,
+                                 std::size_t rows)
+    : name_(group), group_(open_group(file, group)), columns_(columns), buffer_(columns.size()) {
+  for (const auto& c : columns) series_.push_back(std::make_unique<AppendableSeries>(group_.get(), c, rows));
+}
+
+std::size_t AppendableTable::rows() const { return series_.empty() ? 0 : series_[0]->size() + buffer_[0].size(); }
+
+std::vector<double> AppendableTable::column(std::size_t c) const {
+  std::size_t rows = 0, cols = 0;
+  return read_doubles(group_.get(), columns_[c], rows, cols);
 }
 
 void AppendableTable::append(const std::vector<double>& row) {
@@ -35,10 +48,92 @@ RunOutput::RunOutput(const std::string& dir, const std::vector<std::string>& ser
   create_group(file_.get(), "snapshots");
 }
 
+namespace {
+std::string table_key(const std::string& table, const std::string& column) { return "output." + table + "." + column; }
+}  // namespace
+
+RunOutput::RunOutput(const std::string& dir, const std::vector<std::string>& series_columns,
+                     const std::map<std::string, std::string>& attributes, const restart::StateArchive& resume,
+                     std::string& note)
+    : dir_(dir), resume_(&resume) {
+  const auto rows_of = [&](const std::string& table) {
+    return static_cast<std::size_t>(resume.integer("output." + table + ".rows"));
+  };
+  const int snapshots = static_cast<int>(resume.integer("output.snapshots"));
+  try {
+    file_ = open_file(h5_path(), true);
+    series_ = std::make_unique<AppendableTable>(file_.get(), "series", series_columns, rows_of("series"));
+    reopen_snapshots(snapshots);
+  } catch (const std::exception& e) {
+    series_.reset();
+    file_.reset();
+    note = h5_path() + " could not be continued (" + e.what() + "); it is kept as run.h5.damaged and a new run.h5 " +
+           "is built from the checkpoint's copy of the time series (snapshots before the resume are lost)";
+    std::error_code ignored;
+    fs::rename(h5_path(), h5_path() + ".damaged", ignored);
+    file_ = create_file(h5_path());
+    for (const auto& [k, v] : attributes) write_attribute(file_.get(), k, v);
+    series_ = std::make_unique<AppendableTable>(file_.get(), "series", series_columns);
+    for (std::size_t r = 0; r < rows_of("series"); ++r) {
+      std::vector<double> row;
+      for (const auto& c : series_columns) row.push_back(resume.real_array(table_key("series", c)).at(r));
+      series_->append(row);
+    }
+    create_group(file_.get(), "snapshots");
+    rebuilt_ = true;
+  }
+}
+
 RunOutput::~RunOutput() { close(); }
 
+void RunOutput::reopen_snapshots(int keep) {
+  if (exists(file_.get(), "/final")) H5Ldelete(file_.get(), "/final", H5P_DEFAULT);
+  H5Handle g = open_group(file_.get(), "snapshots");
+  for (const std::string& name : member_names(g.get())) {
+    const int index = std::stoi(name);
+    const std::string path = "/snapshots/" + name;
+    if (index >= keep) {
+      H5Ldelete(file_.get(), path.c_str(), H5P_DEFAULT);
+      continue;
+    }
+    H5Handle s = open_group(file_.get(), path);
+    std::size_t rows = 0, cols = 0;
+    read_doubles(s.get(), "speed", rows, cols);
+    grids_.push_back({path, read_attribute_double(s.get(), "time"), rows});
+  }
+  if (static_cast<int>(grids_.size()) != keep)
+    throw std::runtime_error("it holds " + std::to_string(grids_.size()) + " of the checkpoint's " +
+                             std::to_string(keep) + " snapshots");
+  snapshots_ = keep;
+}
+
+void RunOutput::save_state(restart::StateArchive& a) {
+  flush();
+  std::vector<AppendableTable*> all = {series_.get()};
+  for (auto& t : tables_) all.push_back(t.get());
+  for (AppendableTable* t : all) {
+    a.put_int("output." + t->name() + ".rows", static_cast<std::int64_t>(t->rows()));
+    for (std::size_t c = 0; c < t->columns().size(); ++c) a.put(table_key(t->name(), t->columns()[c]), t->column(c));
+  }
+  a.put_int("output.snapshots", snapshots_);
+}
+
 AppendableTable& RunOutput::add_table(const std::string& group, const std::vector<std::string>& columns) {
+  if (!resume_) {
+    tables_.push_back(std::make_unique<AppendableTable>(file_.get(), group, columns));
+    return *tables_.back();
+  }
+  const auto rows = static_cast<std::size_t>(resume_->integer("output." + group + ".rows"));
+  if (!rebuilt_) {
+    tables_.push_back(std::make_unique<AppendableTable>(file_.get(), group, columns, rows));
+    return *tables_.back();
+  }
   tables_.push_back(std::make_unique<AppendableTable>(file_.get(), group, columns));
+  for (std::size_t r = 0; r < rows; ++r) {
+    std::vector<double> row;
+    for (const auto& c : columns) row.push_back(resume_->real_array(table_key(group, c)).at(r));
+    tables_.back()->append(row);
+  }
   return *tables_.back();
 }
 

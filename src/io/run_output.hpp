@@ -11,6 +11,7 @@
 
 #include "dem/particles.hpp"
 #include "io/hdf5_file.hpp"
+#include "restart/state_archive.hpp"
 
 namespace drumroll::io {
 
@@ -22,11 +23,18 @@ struct ParticleFields {
 class AppendableTable {
  public:
   AppendableTable(hid_t file, const std::string& group, const std::vector<std::string>& columns);
+  // Reopens the table of a resumed run, cut back to its first `rows` rows.
+  AppendableTable(hid_t file, const std::string& group, const std::vector<std::string>& columns, std::size_t rows);
   void append(const std::vector<double>& row);
   void flush();  // writes buffered rows to the file
   const std::vector<std::string>& columns() const { return columns_; }
+  const std::string& name() const { return name_; }
+  std::size_t rows() const;
+  // Column c as written so far (after flush()).
+  std::vector<double> column(std::size_t c) const;
 
  private:
+  std::string name_;
   H5Handle group_;
   std::vector<std::string> columns_;
   std::vector<std::unique_ptr<AppendableSeries>> series_;
@@ -37,7 +45,16 @@ class RunOutput {
  public:
   RunOutput(const std::string& dir, const std::vector<std::string>& series_columns,
             const std::map<std::string, std::string>& attributes);
+  // A resumed run: reopens run.h5 and cuts every table, and the snapshots, back to what the
+  // checkpoint saw (save_state). If run.h5 is unreadable it is set aside as run.h5.damaged and
+  // rebuilt from the tables the checkpoint holds (snapshots after it are lost); `note` says so.
+  RunOutput(const std::string& dir, const std::vector<std::string>& series_columns,
+            const std::map<std::string, std::string>& attributes, const restart::StateArchive& resume,
+            std::string& note);
   ~RunOutput();
+
+  // Flushes, then records the tables (their contents: a copy for the rebuild) and snapshot count.
+  void save_state(restart::StateArchive& a);
 
   void append_series(const std::vector<double>& row) { series_->append(row); }
   AppendableTable& add_table(const std::string& group, const std::vector<std::string>& columns);
@@ -52,8 +69,11 @@ class RunOutput {
  private:
   void write_particles(hid_t group, const dem::Particles& p, const ParticleFields& fields);
   void write_xdmf() const;
+  void reopen_snapshots(int keep);
 
   std::string dir_;
+  const restart::StateArchive* resume_ = nullptr;
+  bool rebuilt_ = false;  // resumed into a new run.h5
   H5Handle file_;
   std::unique_ptr<AppendableTable> series_;
   std::vector<std::unique_ptr<AppendableTable>> tables_;

@@ -3,6 +3,8 @@
 #include <btBulletDynamicsCommon.h>
 
 #include <cmath>
+#include <cstring>
+#include <stdexcept>
 
 namespace drumroll::rigid {
 
@@ -128,17 +130,83 @@ RigidState RampWorld::state() const {
   return s;
 }
 
-void RampWorld::set_state(const RigidState& s) {
+namespace {
+constexpr std::size_t kPointWords = (sizeof(btManifoldPoint) + 7) / 8;
+}  // namespace
+
+RampWorld::BodyState RampWorld::body_state() const {
+  const Impl& m = *impl_;
+  const btTransform& t = m.container->getWorldTransform();
+  BodyState s;
+  s.origin = from_bt(t.getOrigin());
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) s.basis(i, j) = t.getBasis()[i][j];
+  s.linear_velocity = from_bt(m.container->getLinearVelocity());
+  s.angular_velocity = from_bt(m.container->getAngularVelocity());
+  s.angle = m.angle, s.wrapped = m.wrapped;
+  btCollisionDispatcher& d = const_cast<btCollisionDispatcher&>(m.dispatcher);
+  for (int k = 0; k < d.getNumManifolds(); ++k) {
+    const btPersistentManifold* man = d.getManifoldByIndexInternal(k);
+    const bool first = man->getBody0() == m.container.get();
+    const btCollisionObject* other = first ? man->getBody1() : man->getBody0();
+    s.contacts.push_back(other == m.ramp.get() ? 0 : 1);
+    s.contacts.push_back(first ? 1 : 0);
+    s.contacts.push_back(man->getNumContacts());
+    for (int p = 0; p < man->getNumContacts(); ++p) {
+      std::int64_t words[kPointWords] = {};
+      std::memcpy(words, &man->getContactPoint(p), sizeof(btManifoldPoint));
+      s.contacts.insert(s.contacts.end(), words, words + kPointWords);
+    }
+  }
+  return s;
+}
+
+void RampWorld::set_body_state(const BodyState& s) {
   Impl& m = *impl_;
   btTransform t;
-  t.setIdentity();
-  t.setRotation(btQuaternion(btVector3(0, 0, 1), s.angle));
-  t.setOrigin(bt(s.com));
-  m.container->setWorldTransform(t);
-  m.container->setLinearVelocity(bt(s.com_velocity));
-  m.container->setAngularVelocity(btVector3(0, 0, s.omega));
-  m.angle = s.angle;
-  m.wrapped = wrap(s.angle);
+  t.setOrigin(bt(s.origin));
+  const Mat3& b = s.basis;
+  t.setBasis(btMatrix3x3(b(0, 0), b(0, 1), b(0, 2), b(1, 0), b(1, 1), b(1, 2), b(2, 0), b(2, 1), b(2, 2)));
+  m.container->setLinearVelocity(bt(s.linear_velocity));
+  m.container->setAngularVelocity(bt(s.angular_velocity));
+  // As Bullet's own integration leaves the body: transform, interpolation state and the
+  // world-frame inertia tensor all from this pose.
+  m.container->setCenterOfMassTransform(t);
+  m.angle = s.angle, m.wrapped = s.wrapped;
+
+  // One collision pass creates the manifolds a running world has; their points are then
+  // replaced by the saved ones (the warm-start impulses among them).
+  m.world.performDiscreteCollisionDetection();
+  const std::vector<std::int64_t>& c = s.contacts;
+  std::size_t at = 0;
+  int restored = 0;
+  while (at < c.size()) {
+    if (at + 3 > c.size()) throw std::runtime_error("Bullet contact cache is truncated");
+    const btRigidBody* other = c[at] == 0 ? m.ramp.get() : m.floor.get();
+    const bool first = c[at + 1] == 1;
+    const int points = static_cast<int>(c[at + 2]);
+    at += 3;
+    btPersistentManifold* target = nullptr;
+    for (int k = 0; k < m.dispatcher.getNumManifolds(); ++k) {
+      btPersistentManifold* man = m.dispatcher.getManifoldByIndexInternal(k);
+      if ((first ? man->getBody1() : man->getBody0()) == other) target = man;
+    }
+    if (!target || points < 0 || points > MANIFOLD_CACHE_SIZE || at + points * kPointWords > c.size())
+      throw std::runtime_error("Bullet contact cache does not match the ramp world");
+    target->clearManifold();
+    for (int p = 0; p < points; ++p) {
+      btManifoldPoint point;
+      // btManifoldPoint has a user constructor but is plain data (its one pointer is reset below).
+      std::memcpy(static_cast<void*>(&point), c.data() + at, sizeof(btManifoldPoint));
+      point.m_userPersistentData = nullptr;
+      target->addManifoldPoint(point);
+      at += kPointWords;
+    }
+    ++restored;
+  }
+  if (restored != m.dispatcher.getNumManifolds())
+    throw std::runtime_error("Bullet contact cache holds " + std::to_string(restored) + " manifolds, the world " +
+                             std::to_string(m.dispatcher.getNumManifolds()));
 }
 
 double RampWorld::kinetic_energy() const {

@@ -1,7 +1,9 @@
 #pragma once
 // The rigid side: Bullet (double precision) rolls the container on the ramp and the floor.
 // Bullet types stay inside ramp_world.cpp; callers see poses, velocities, forces and torques.
+#include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "dem/math.hpp"
 #include "rigid/container_body.hpp"
@@ -36,8 +38,20 @@ class RampWorld {
   double potential_energy() const;  // M g y_com, from the floor
   const ContainerBody& body() const { return body_; }
 
-  // Direct access for a restart (checkpoints).
-  void set_state(const RigidState& s);
+  // The body and its contacts exactly as Bullet holds them, for checkpoints. Restoring them into
+  // a freshly built world continues the motion bit for bit: the contact manifolds carry the
+  // solver's warm-start impulses and the points cached over earlier steps, and are copied whole.
+  struct BodyState {
+    Vec3 origin = Vec3::Zero();     // centre of mass
+    Mat3 basis = Mat3::Identity();  // Bullet keeps the rotation as a matrix: stored as is
+    Vec3 linear_velocity = Vec3::Zero(), angular_velocity = Vec3::Zero();
+    double angle = 0, wrapped = 0;  // unwrapped rotation about z, and its last wrapped value
+    // Per manifold: the static body (0 ramp, 1 floor), whether the container is body 0, the
+    // number of points, then each btManifoldPoint's bytes as 64-bit words.
+    std::vector<std::int64_t> contacts;
+  };
+  BodyState body_state() const;
+  void set_body_state(const BodyState& s);
 
  private:
   struct Impl;

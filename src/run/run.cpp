@@ -5,15 +5,15 @@
 #include <atomic>
 #include <cmath>
 #include <csignal>
-#include <cstdio>
-#include <filesystem>
 #include <iostream>
 #include <sstream>
 
 #include "coupling/motion_factory.hpp"
 #include "io/run_output.hpp"
+#include "restart/checkpoint_file.hpp"
 #include "run/progress.hpp"
 #include "run/scene.hpp"
+#include "run/series_sampler.hpp"
 #include "run/summary.hpp"
 #include "scenario/input_error.hpp"
 
@@ -38,54 +38,38 @@ struct SignalGuard {
   }
 };
 
-std::vector<std::string> series_columns(bool container) {
-  std::vector<std::string> c = {"t", "kinetic_energy", "kinetic_energy_rotational", "potential_energy",
-                                "elastic_energy", "dissipated_normal", "dissipated_tangential",
-                                "dissipated_sliding", "dissipated_particle_particle",
-                                "dissipated_particle_wall", "dissipation_power_normal",
-                                "dissipation_power_tangential", "contacts", "work_walls",
-                                "balance_error", "max_overlap_ratio"};
-  if (container)
-    for (const char* k : {"container_x", "container_y", "container_angle", "container_vx", "container_vy",
-                          "container_omega", "container_kinetic_energy", "container_potential_energy",
-                          "dissipated_rigid", "system_balance_error"})
-      c.push_back(k);
-  return c;
+// Set-up facts of the original run that a resumed run reports in its summary.
+void save_setup(restart::StateArchive& a, const Scene& scene) {
+  if (const auto& p = scene.population) {
+    a.put_int("setup.population.count", p->count);
+    a.put("setup.population.solid_volume", p->solid_volume), a.put("setup.population.mass", p->mass);
+    a.put("setup.population.container_volume", p->container_volume);
+    a.put("setup.population.fill_requested", p->fill_requested);
+    a.put("setup.population.packing_fraction", p->packing_fraction);
+  }
+  if (const auto& st = scene.settling) {
+    a.put("setup.settling.time", st->time), a.put_int("setup.settling.steps", st->steps);
+    a.put("setup.settling.rms_speed", st->rms_speed), a.put("setup.settling.wall_time", st->wall_time);
+  }
 }
 
-// Per-particle losses since the previous series sample, as rates for the snapshots.
-struct ParticleRates {
-  std::vector<double> normal_prev, tangential_prev;
-  double t_prev = 0;
-
-  static double normal(const dem::Particles& p, std::size_t i) {
-    return p.energy.dissipated[dem::kNormalDashpotPP][i] + p.energy.dissipated[dem::kNormalDashpotPW][i];
+void restore_setup(const restart::StateArchive& a, Scene& scene) {
+  if (a.ints.count("setup.population.count")) {
+    PopulationInfo p;
+    p.count = a.integer("setup.population.count");
+    p.solid_volume = a.real("setup.population.solid_volume"), p.mass = a.real("setup.population.mass");
+    p.container_volume = a.real("setup.population.container_volume");
+    p.fill_requested = a.optional_real("setup.population.fill_requested");
+    p.packing_fraction = a.real("setup.population.packing_fraction");
+    scene.population = p;
   }
-  static double tangential(const dem::Particles& p, std::size_t i) {
-    const auto& d = p.energy.dissipated;
-    return d[dem::kTangentialDashpotPP][i] + d[dem::kSlidingPP][i] + d[dem::kTangentialDashpotPW][i] + d[dem::kSlidingPW][i];
+  if (a.reals.count("setup.settling.time")) {
+    SettlingInfo st;
+    st.time = a.real("setup.settling.time"), st.steps = a.integer("setup.settling.steps");
+    st.rms_speed = a.real("setup.settling.rms_speed"), st.wall_time = a.real("setup.settling.wall_time");
+    scene.settling = st;
   }
-  // The solver reorders particles: keep the previous values by id.
-  void remember(const dem::Particles& p, double t) {
-    normal_prev.assign(p.size(), 0), tangential_prev.assign(p.size(), 0);
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      normal_prev[p.props.id[i]] = normal(p, i);
-      tangential_prev[p.props.id[i]] = tangential(p, i);
-    }
-    t_prev = t;
-  }
-  io::ParticleFields fields(const dem::Particles& p, double t) const {
-    io::ParticleFields f;
-    f.dissipation_rate_normal.assign(p.size(), 0), f.dissipation_rate_tangential.assign(p.size(), 0);
-    const double span = t - t_prev;
-    if (span <= 0 || normal_prev.size() != p.size()) return f;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      f.dissipation_rate_normal[i] = (normal(p, i) - normal_prev[p.props.id[i]]) / span;
-      f.dissipation_rate_tangential[i] = (tangential(p, i) - tangential_prev[p.props.id[i]]) / span;
-    }
-    return f;
-  }
-};
+}
 
 }  // namespace
 
@@ -97,87 +81,106 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
   const double wall_start = omp_get_wtime();
 
   RunResult result;
-  result.out_dir = !options.out_dir.empty() ? options.out_dir
-                   : !s.output.dir.empty()  ? s.output.dir
-                                            : "out/" + s.name;
+  std::optional<restart::Checkpoint> resume;
+  if (!options.resume_dir.empty()) {
+    result.out_dir = options.resume_dir;
+    const std::string path = restart::checkpoint_path(options.resume_dir);
+    resume = restart::read_checkpoint(path);
+    restart::check_compatible(resume->header, path, DRUMROLL_VERSION, s.state_keys);
+    if (s.container.frozen_fill)
+      throw restart::CheckpointError(s.file + ": container.frozen_fill runs are checks of a few seconds and cannot be resumed");
+  } else {
+    result.out_dir = !options.out_dir.empty() ? options.out_dir : !s.output.dir.empty() ? s.output.dir : "out/" + s.name;
+  }
   info << "drumroll " << DRUMROLL_VERSION << ": " << s.file << " -> " << result.out_dir << " ("
        << omp_get_max_threads() << " threads)\n";
 
   const auto pose = coupling::initial_container_pose(s);
-  Scene scene = build_scene(s, pose, info);
+  std::optional<dem::Particles> resumed_grains;
+  if (resume) resumed_grains = dem::restore_particles(resume->state);
+  Scene scene = build_scene(s, pose, info, resumed_grains ? &*resumed_grains : nullptr);
+  resumed_grains.reset();
   dem::World& world = *scene.world;
   auto motion = coupling::make_container_motion(s, world, scene.container_wall, info);
 
   const auto columns = series_columns(motion != nullptr);
-  io::RunOutput out(result.out_dir, columns,
-                    {{"scenario", s.name}, {"scenario_file", s.file}, {"drumroll_version", DRUMROLL_VERSION}});
+  const std::map<std::string, std::string> attributes = {
+      {"scenario", s.name}, {"scenario_file", s.file}, {"drumroll_version", DRUMROLL_VERSION}};
+  std::string output_note;
+  auto out = resume ? std::make_unique<io::RunOutput>(result.out_dir, columns, attributes, resume->state, output_note)
+                    : std::make_unique<io::RunOutput>(result.out_dir, columns, attributes);
+  if (!output_note.empty()) log << "drumroll: warning: " << output_note << "\n";
   SummaryBuilder summary(s, scene, world);
+  SeriesSampler sampler(s, scene, summary);
   std::unique_ptr<coupling::ContainerLog> container_log;
   if (motion) {
     container_log = std::make_unique<coupling::ContainerLog>(
-        &out.add_table("container", {"t", "x", "y", "angle", "vx", "vy", "omega"}), s.stop, world.dt());
+        &out->add_table("container", {"t", "x", "y", "angle", "vx", "vy", "omega"}), s.stop, world.dt());
     const coupling::ContainerSample c0 = motion->sample();
-    container_log->record(world.time(), c0);
+    if (!resume) container_log->record(world.time(), c0);
     summary.set_container(container_log.get(), motion->mass(), motion->inertia(), c0.kinetic + c0.potential);
   }
 
+  double loop_before = 0, total_before = 0;  // wall time of the run before its last resume
+  if (resume) {
+    const restart::StateArchive& a = resume->state;
+    world.restore_state(a);
+    if (motion) motion->restore_state(a), container_log->restore_state(a);
+    sampler.restore_state(a);
+    restore_setup(resume->state, scene);
+    loop_before = resume->state.real("run.loop_seconds"), total_before = resume->state.real("run.total_seconds");
+    info << "resumed from " << restart::checkpoint_path(result.out_dir) << " at t = " << world.time() << " s (step "
+         << world.steps() << ")\n";
+  }
+  const double loop_start = omp_get_wtime();
+  auto checkpoint = [&]() {
+    dem::ScopedTimer t(world.profile().output);
+    if (!std::isfinite(world.energy().mechanical())) return;  // never save a state that blew up
+    restart::StateArchive a;
+    world.save_state(a);
+    if (motion) motion->save_state(a), container_log->save_state(a);
+    sampler.save_state(a);
+    out->save_state(a);
+    save_setup(a, scene);
+    a.put("run.loop_seconds", loop_before + omp_get_wtime() - loop_start);
+    a.put("run.total_seconds", total_before + omp_get_wtime() - wall_start);
+    restart::CheckpointHeader h;
+    h.drumroll_version = DRUMROLL_VERSION, h.scenario_file = s.file, h.scenario_keys = s.state_keys;
+    h.time = world.time(), h.steps = world.steps();
+    try {
+      restart::write_checkpoint(restart::checkpoint_path(result.out_dir), h, a);
+    } catch (const restart::CheckpointError& e) {
+      log << "drumroll: warning: " << e.what() << "; the previous checkpoint stays\n";
+    }
+  };
+
   const double dt = world.dt();
   const std::int64_t total_steps = static_cast<std::int64_t>(std::llround(s.simulation.t_end / dt));
-  const std::int64_t series_every = std::max<std::int64_t>(1, std::llround(s.output.series_every / dt));
-  const std::int64_t snapshot_every =
-      s.output.snapshot_every > 0 ? std::max<std::int64_t>(1, std::llround(s.output.snapshot_every / dt)) : 0;
-
-  ParticleRates rates;
-  double prev_t = 0, prev_dn = 0, prev_dt = 0;
-  double worst_error = 0;
-  auto sample = [&]() -> std::optional<std::string> {
-    dem::ScopedTimer timer(world.profile().ledger);
-    const dem::EnergyTotals e = world.energy();
-    const double t = world.time();
-    const double span = t - prev_t;
-    const double pn = span > 0 ? (e.dissipated_normal() - prev_dn) / span : 0.0;
-    const double pt = span > 0 ? (e.dissipated_tangential() - prev_dt) / span : 0.0;
-    prev_t = t, prev_dn = e.dissipated_normal(), prev_dt = e.dissipated_tangential();
-    const double err = world.balance_error();
-    const double overlap = world.max_overlap_ratio();
-    std::vector<double> row = {t, e.kinetic(), e.kinetic_rotational, e.potential, e.elastic(),
-                               e.dissipated_normal(), e.dissipated_tangential(),
-                               e.dissipated[dem::kSlidingPP] + e.dissipated[dem::kSlidingPW],
-                               e.dissipated[dem::kNormalDashpotPP] + e.dissipated[dem::kTangentialDashpotPP] + e.dissipated[dem::kSlidingPP],
-                               e.dissipated[dem::kNormalDashpotPW] + e.dissipated[dem::kTangentialDashpotPW] + e.dissipated[dem::kSlidingPW],
-                               pn, pt, static_cast<double>(world.pair_contacts() + world.wall_contacts()),
-                               e.wall_work, err, overlap};
-    if (motion) {
-      const coupling::ContainerSample c = motion->sample();
-      row.insert(row.end(), {c.x, c.y, c.angle, c.vx, c.vy, c.omega, c.kinetic, c.potential,
-                             c.dissipated_rigid, summary.system_balance_error(e, c)});
-    }
-    out.append_series(row);
-    rates.remember(world.particles(), t);
-    worst_error = std::max(worst_error, std::abs(err));
-    // The stability watch: energy appearing from nowhere, non-finite state, grains interpenetrating.
-    std::ostringstream why;
-    if (!std::isfinite(e.kinetic()) || !std::isfinite(e.potential))
-      why << "the state became non-finite (NaN or Inf)";
-    else if (std::abs(err) > s.simulation.instability_threshold)
-      why << "the energy balance error reached " << 100 * err << " % (threshold "
-          << 100 * s.simulation.instability_threshold << " %)";
-    else if (overlap > 0.5)
-      why << "an overlap reached " << 100 * overlap << " % of a grain radius";
-    if (why.str().empty()) return std::nullopt;
-    why << " at t = " << t << " s, step " << world.steps() << "; the time step " << dt << " s is "
-        << dt / scene.limits.critical << " x the critical step " << scene.limits.critical
-        << " s: reduce simulation.dt (or dt_fraction)";
-    return why.str();
+  const auto every = [&](double seconds) {
+    return seconds > 0 ? std::max<std::int64_t>(1, std::llround(seconds / dt)) : std::int64_t{0};
+  };
+  const std::int64_t series_every = std::max<std::int64_t>(1, every(s.output.series_every));
+  const std::int64_t snapshot_every = every(s.output.snapshot_every);
+  const std::int64_t checkpoint_every = every(s.output.checkpoint_every);
+  auto sample = [&]() {
+    dem::ScopedTimer t(world.profile().ledger);
+    return sampler.sample(world, motion.get(), *out);
+  };
+  auto snapshot = [&]() {
+    dem::ScopedTimer t(world.profile().output);
+    out->write_snapshot(world.time(), world.particles(), sampler.fields(world.particles(), world.time()));
   };
 
   SignalGuard signals;
   Progress progress(s.output.progress_every, options.quiet);
-  const double loop_start = omp_get_wtime();
-  std::optional<std::string> trouble = sample();
-  if (snapshot_every > 0) out.write_snapshot(world.time(), world.particles(), rates.fields(world.particles(), world.time()));
+  std::optional<std::string> trouble;
+  std::int64_t last_sample = world.steps();
+  if (!resume) {
+    trouble = sample();
+    if (snapshot_every > 0) snapshot();
+  }
   try {
-    for (std::int64_t n = 0; n < total_steps && !trouble; ++n) {
+    for (std::int64_t n = world.steps(); n < total_steps && !trouble; ++n) {
       if (motion) {
         dem::ScopedTimer t(world.profile().coupling);
         motion->before_step(world);
@@ -189,11 +192,8 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
         container_log->record(world.time(), motion->sample());
       }
       const std::int64_t k = world.steps();
-      if (k % series_every == 0 || k == total_steps) trouble = sample();
-      if (snapshot_every > 0 && k % snapshot_every == 0) {
-        dem::ScopedTimer t(world.profile().output);
-        out.write_snapshot(world.time(), world.particles(), rates.fields(world.particles(), world.time()));
-      }
+      if (k % series_every == 0) trouble = sample(), last_sample = k;
+      if (snapshot_every > 0 && k % snapshot_every == 0) snapshot();
       progress.update(world.time(), s.simulation.t_end, k, world.particles().size());
       if (g_signal.load() != 0) {
         result.status = RunStatus::Interrupted;
@@ -213,24 +213,34 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
         result.message = "the container stopped";
         break;
       }
+      if (checkpoint_every > 0 && k % checkpoint_every == 0 && k < total_steps && !trouble) checkpoint();
     }
   } catch (const dem::InstabilityError& e) {
     trouble = std::string(e.what()) + "; the time step " + std::to_string(dt) + " s is " +
               std::to_string(dt / scene.limits.critical) + " x the critical step";
   }
-  const double loop_time = omp_get_wtime() - loop_start;
+  if (!trouble && (result.status == RunStatus::Interrupted || checkpoint_every > 0)) {
+    // The state at the end, so an interrupted run can be resumed and a finished one extended
+    // (resume with a larger simulation.t_end). It is written before the last, off-schedule
+    // sample below, which a resumed run drops again: its series then matches an uninterrupted one.
+    checkpoint();
+    info << "checkpoint written: " << restart::checkpoint_path(result.out_dir) << " (t = " << world.time() << " s)\n";
+  }
+  if (!trouble && last_sample != world.steps()) trouble = sample();
   if (trouble) {
     result.status = RunStatus::Unstable;
     result.message = "unstable: " + *trouble;
     log << "drumroll: " << result.message << "\n";
   }
+  const double loop_time = loop_before + omp_get_wtime() - loop_start;
   {
     dem::ScopedTimer t(world.profile().output);
-    out.write_final(world.time(), world.particles(), rates.fields(world.particles(), world.time()));
+    out->write_final(world.time(), world.particles(), sampler.fields(world.particles(), world.time()));
   }
   if (container_log) container_log->write_kinematics_csv(result.out_dir + "/kinematics.csv");
-  out.close();
-  summary.write(result.out_dir + "/summary.json", result, {loop_time, omp_get_wtime() - wall_start}, worst_error);
+  out->close();
+  summary.write(result.out_dir + "/summary.json", result,
+                {loop_time, total_before + omp_get_wtime() - wall_start}, sampler.worst_error());
   progress.finish();
   summary.print(info, result);
   if (options.profile) print_profile(log, world.profile(), loop_time, world.steps(), world.particles().size());

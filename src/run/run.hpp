@@ -12,6 +12,7 @@ struct RunOptions {
   int threads = 0;      // 0 = OpenMP default
   bool profile = false; // print the per-phase timing at the end
   bool quiet = false;   // no progress lines
+  std::string resume_dir;  // continue the run in this folder from its checkpoint.h5
 };
 
 enum class RunStatus { Completed, Stopped, Unstable, Interrupted };
@@ -23,7 +24,8 @@ struct RunResult {
   int exit_code() const { return status == RunStatus::Unstable ? 3 : status == RunStatus::Interrupted ? 130 : 0; }
 };
 
-// Throws InputError for bad input; numerical trouble ends the run with status Unstable.
+// Throws InputError for bad input and restart::CheckpointError for a checkpoint that cannot be
+// resumed; numerical trouble ends the run with status Unstable.
 RunResult run_scenario(const Scenario& s, const RunOptions& options);
 
 }  // namespace drumroll

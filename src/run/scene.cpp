@@ -126,7 +126,8 @@ dem::Wall build_container_wall(const Scenario& s, const dem::WallPose& pose) {
   return w;
 }
 
-Scene build_scene(const Scenario& s, const std::optional<dem::WallPose>& container_pose, std::ostream& log) {
+Scene build_scene(const Scenario& s, const std::optional<dem::WallPose>& container_pose, std::ostream& log,
+                  const dem::Particles* resumed_grains) {
   Scene scene;
   std::vector<dem::Wall> walls = build_walls(s);
   const dem::Wall* container = nullptr;
@@ -140,10 +141,14 @@ Scene build_scene(const Scenario& s, const std::optional<dem::WallPose>& contain
       if (w.kind == dem::WallKind::Cylinder) { container = &w; break; }
 
   dem::Particles particles;
-  add_explicit(s, particles);
-  check_inside(s, particles, walls, "particle");
   bool needs_settling = false;
-  if (s.population.present) {
+  if (resumed_grains) {
+    particles = *resumed_grains;  // the caller restores the world's state before the first step
+  } else {
+    add_explicit(s, particles);
+    check_inside(s, particles, walls, "particle");
+  }
+  if (s.population.present && !resumed_grains) {
     dem::Particles bed;
     if (!s.population.from.empty()) {
       // Beds are stored in the frame of the scenario's [container], if it has one.
@@ -188,6 +193,7 @@ Scene build_scene(const Scenario& s, const std::optional<dem::WallPose>& contain
   scene.world = std::make_unique<dem::World>(std::move(particles), std::move(walls), s.particle_law, s.wall_law, ws);
   dem::World& world = *scene.world;
   if (s.container.present) world.set_reference_height(0.0);  // potential energy from the floor
+  if (resumed_grains) return scene;
   world.initialize();
 
   if (needs_settling) {

@@ -35,6 +35,9 @@ dem::Wall build_container_wall(const Scenario& s, const dem::WallPose& pose);
 
 // Everything up to t = 0: grains placed and settled inside a container held at `container_pose`
 // (when the scenario has a container). Progress of the settling goes to `log`.
-Scene build_scene(const Scenario& s, const std::optional<dem::WallPose>& container_pose, std::ostream& log);
+// With `resumed_grains` (a checkpoint's), those grains are used as they are and the world is left
+// uninitialised: the caller restores its state (World::restore_state) before stepping.
+Scene build_scene(const Scenario& s, const std::optional<dem::WallPose>& container_pose, std::ostream& log,
+                  const dem::Particles* resumed_grains = nullptr);
 
 }  // namespace drumroll

@@ -1,5 +1,6 @@
 #include "scenario/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -242,6 +243,31 @@ void read_rigid(TableReader& root, Scenario& s, const std::string& file) {
 
 }  // namespace
 
+namespace {
+void flatten(const toml::node& node, const std::string& key, std::vector<std::pair<std::string, std::string>>& out) {
+  if (const toml::table* t = node.as_table()) {
+    for (const auto& [k, v] : *t) flatten(v, key.empty() ? std::string(k.str()) : key + "." + std::string(k.str()), out);
+  } else if (const toml::array* a = node.as_array(); a && a->is_array_of_tables()) {
+    for (std::size_t i = 0; i < a->size(); ++i) flatten(*a->get(i), key + "." + std::to_string(i), out);
+  } else {
+    std::ostringstream o;
+    node.visit([&](const auto& v) { o << v; });
+    std::string text = o.str();
+    std::replace(text.begin(), text.end(), '\n', ' ');  // one line per key in the checkpoint
+    out.emplace_back(key, text);
+  }
+}
+
+std::vector<std::pair<std::string, std::string>> state_keys(const toml::table& root) {
+  std::vector<std::pair<std::string, std::string>> all, kept;
+  flatten(root, "", all);
+  for (auto& [k, v] : all)
+    if (k.rfind("output.", 0) != 0 && k != "simulation.t_end" && k != "stop.end_run") kept.emplace_back(k, v);
+  std::sort(kept.begin(), kept.end());
+  return kept;
+}
+}  // namespace
+
 Scenario parse_scenario(const std::string& text, const std::string& file,
                         const std::vector<Override>& overrides) {
   toml::table root_table;
@@ -255,6 +281,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file,
   for (const Override& o : overrides) apply_override(root_table, o, file);
 
   Scenario s;
+  s.state_keys = state_keys(root_table);
   s.file = file;
   s.name = fs::path(file).stem().string();
   TableReader root(file, root_table, "");
@@ -295,6 +322,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file,
     s.output.series_every = t.number("series_every", dim::kTime, s.output.series_every, Bounds::positive());
     s.output.snapshot_every = t.number("snapshot_every", dim::kTime, 0.0, Bounds::non_negative());
     s.output.progress_every = t.number("progress_every", dim::kTime, 2.0, Bounds::positive());
+    s.output.checkpoint_every = t.number("checkpoint_every", dim::kTime, 0.0, Bounds::non_negative());
     t.finish();
   }
   read_rigid(root, s, file);

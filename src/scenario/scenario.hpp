@@ -73,6 +73,7 @@ struct OutputDef {
   double series_every = 1e-3;  // [s]
   double snapshot_every = 0;   // [s]; 0 = only the final state
   double progress_every = 2;   // wall-clock seconds between progress lines
+  double checkpoint_every = 0; // [s] simulated; 0 = only on SIGINT/SIGTERM
 };
 
 // ---- The rolling container (src/rigid, src/coupling) ----
@@ -127,6 +128,10 @@ struct Scenario {
   ContainerDef container;
   MotionDef motion;
   StopDef stop;
+  // Every key that decides the simulated state, flattened ("wall.0.radius") with its value as
+  // written after --set: all keys except [output], simulation.t_end and stop.end_run, which a
+  // resumed run may change. A checkpoint is only resumed under the same keys.
+  std::vector<std::pair<std::string, std::string>> state_keys;
 };
 
 // Key=value overrides from the command line (`--set contact.friction=0.3`).

@@ -74,35 +74,54 @@ void write_checkpoint(const std::string& path, const CheckpointHeader& h, const 
   if (ec) throw CheckpointError("cannot move " + tmp + " to " + path + ": " + ec.message());
 }
 
-Checkpoint read_checkpoint(const std::string& path) {
-  if (!fs::exists(path)) throw CheckpointError(path + ": no checkpoint here (the run needs output.checkpoint_every, or a SIGINT/SIGTERM, to write one)");
-  Checkpoint c;
+namespace {
+CheckpointHeader read_header(hid_t f, const std::string& path) {
+  if (!io::exists(f, "/reals") || !io::exists(f, "/ints")) throw CheckpointError(path + ": not a drumroll checkpoint");
+  CheckpointHeader h;
+  h.format = static_cast<int>(io::read_attribute_double(f, "format"));
+  h.drumroll_version = io::read_attribute_string(f, "drumroll_version");
+  h.scenario_file = io::read_attribute_string(f, "scenario_file");
+  h.scenario_keys = keys_from(io::read_attribute_string(f, "scenario_keys"));
+  h.time = io::read_attribute_double(f, "time");
+  h.steps = static_cast<std::int64_t>(io::read_attribute_double(f, "steps"));
+  return h;
+}
+
+template <class F>
+auto reading(const std::string& path, F&& body) {
+  if (!fs::exists(path))
+    throw CheckpointError(path + ": no checkpoint here (a run writes one with output.checkpoint_every, and on SIGINT/SIGTERM)");
   try {
     io::H5Handle f = io::open_file(path, false);
-    if (!io::exists(f.get(), "/reals") || !io::exists(f.get(), "/ints"))
-      throw CheckpointError(path + ": not a drumroll checkpoint");
-    c.header.format = static_cast<int>(io::read_attribute_double(f.get(), "format"));
-    c.header.drumroll_version = io::read_attribute_string(f.get(), "drumroll_version");
-    c.header.scenario_file = io::read_attribute_string(f.get(), "scenario_file");
-    c.header.scenario_keys = keys_from(io::read_attribute_string(f.get(), "scenario_keys"));
-    c.header.time = io::read_attribute_double(f.get(), "time");
-    c.header.steps = static_cast<std::int64_t>(io::read_attribute_double(f.get(), "steps"));
-    io::H5Handle reals = io::open_group(f.get(), "reals");
-    for (const std::string& k : io::member_names(reals.get())) {
-      std::size_t rows = 0, cols = 0;
-      c.state.reals[k] = io::read_doubles(reals.get(), k, rows, cols);
-    }
-    io::H5Handle ints = io::open_group(f.get(), "ints");
-    for (const std::string& k : io::member_names(ints.get())) {
-      const auto v = io::read_ints(ints.get(), k);
-      c.state.ints[k] = std::vector<std::int64_t>(v.begin(), v.end());
-    }
+    return body(f.get());
   } catch (const CheckpointError&) {
     throw;
   } catch (const std::exception& e) {
     throw CheckpointError(path + ": cannot read the checkpoint: " + e.what());
   }
-  return c;
+}
+}  // namespace
+
+CheckpointHeader read_checkpoint_header(const std::string& path) {
+  return reading(path, [&](hid_t f) { return read_header(f, path); });
+}
+
+Checkpoint read_checkpoint(const std::string& path) {
+  return reading(path, [&](hid_t f) {
+    Checkpoint c;
+    c.header = read_header(f, path);
+    io::H5Handle reals = io::open_group(f, "reals");
+    for (const std::string& k : io::member_names(reals.get())) {
+      std::size_t rows = 0, cols = 0;
+      c.state.reals[k] = io::read_doubles(reals.get(), k, rows, cols);
+    }
+    io::H5Handle ints = io::open_group(f, "ints");
+    for (const std::string& k : io::member_names(ints.get())) {
+      const auto v = io::read_ints(ints.get(), k);
+      c.state.ints[k] = std::vector<std::int64_t>(v.begin(), v.end());
+    }
+    return c;
+  });
 }
 
 void check_compatible(const CheckpointHeader& saved, const std::string& path, const std::string& version,

@@ -31,8 +31,9 @@ struct Checkpoint {
 std::string checkpoint_path(const std::string& dir);
 
 void write_checkpoint(const std::string& path, const CheckpointHeader& header, const StateArchive& state);
-// Throws CheckpointError if the file is missing or is not a drumroll checkpoint.
+// Throw CheckpointError if the file is missing or is not a drumroll checkpoint.
 Checkpoint read_checkpoint(const std::string& path);
+CheckpointHeader read_checkpoint_header(const std::string& path);
 
 // Throws CheckpointError, naming the first keys that differ, unless a run of this build with
 // these scenario keys may continue from `saved`.

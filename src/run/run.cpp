@@ -122,13 +122,17 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
   }
 
   double loop_before = 0, total_before = 0;  // wall time of the run before its last resume
+  std::vector<double> resumed_at;
   if (resume) {
     const restart::StateArchive& a = resume->state;
     world.restore_state(a);
     if (motion) motion->restore_state(a), container_log->restore_state(a);
     sampler.restore_state(a);
     restore_setup(resume->state, scene);
-    loop_before = resume->state.real("run.loop_seconds"), total_before = resume->state.real("run.total_seconds");
+    loop_before = a.real("run.loop_seconds"), total_before = a.real("run.total_seconds");
+    resumed_at = a.real_array("run.resumed_at");
+    resumed_at.push_back(world.time());
+    summary.set_resumed_at(resumed_at);
     info << "resumed from " << restart::checkpoint_path(result.out_dir) << " at t = " << world.time() << " s (step "
          << world.steps() << ")\n";
   }
@@ -144,6 +148,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
     save_setup(a, scene);
     a.put("run.loop_seconds", loop_before + omp_get_wtime() - loop_start);
     a.put("run.total_seconds", total_before + omp_get_wtime() - wall_start);
+    a.put("run.resumed_at", resumed_at);
     restart::CheckpointHeader h;
     h.drumroll_version = DRUMROLL_VERSION, h.scenario_file = s.file, h.scenario_keys = s.state_keys;
     h.time = world.time(), h.steps = world.steps();

@@ -44,6 +44,7 @@ void SummaryBuilder::write(const std::string& path, const RunResult& r, const Ru
   j["status"] = status_name(r.status);
   j["message"] = r.message;
   j["steps"] = world_.steps();
+  j["resumed_at_s"] = resumed_at_;
   j["t_end"] = world_.time();
   j["dt"] = world_.dt();
   j["dt_critical"] = scene_.limits.critical;

@@ -2,6 +2,7 @@
 // summary.json: what a run did and what it found, for people and for sweeps.
 #include <iosfwd>
 #include <string>
+#include <vector>
 
 #include "coupling/container_log.hpp"
 #include "dem/world.hpp"
@@ -22,6 +23,8 @@ class SummaryBuilder {
   void set_container(const coupling::ContainerLog* log, double mass, double inertia, double initial_energy) {
     log_ = log, container_mass_ = mass, container_inertia_ = inertia, container_e0_ = initial_energy;
   }
+  // Simulated times at which the run was resumed from a checkpoint.
+  void set_resumed_at(std::vector<double> t) { resumed_at_ = std::move(t); }
   // Balance of grains and container together, relative to their initial energy.
   double system_balance_error(const dem::EnergyTotals& e, const coupling::ContainerSample& c) const;
   void write(const std::string& path, const RunResult& r, const RunTiming& timing, double worst_error) const;
@@ -33,6 +36,7 @@ class SummaryBuilder {
   const dem::World& world_;
   const coupling::ContainerLog* log_ = nullptr;
   double container_mass_ = 0, container_inertia_ = 0, container_e0_ = 0;
+  std::vector<double> resumed_at_;
 };
 
 void print_profile(std::ostream& o, const dem::Profile& p, double loop_seconds, std::int64_t steps, std::size_t particles);

@@ -1,6 +1,7 @@
 #include "scenario/scenario.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -251,7 +252,12 @@ void flatten(const toml::node& node, const std::string& key, std::vector<std::pa
     for (std::size_t i = 0; i < a->size(); ++i) flatten(*a->get(i), key + "." + std::to_string(i), out);
   } else {
     std::ostringstream o;
-    node.visit([&](const auto& v) { o << v; });
+    if (const auto* f = node.as_floating_point()) {
+      char buf[32];  // shortest text that reads back as the same double: 0.7, not 0.69999999999999996
+      o << std::string_view(buf, std::to_chars(buf, buf + sizeof buf, f->get()).ptr - buf);
+    } else {
+      node.visit([&](const auto& v) { o << v; });
+    }
     std::string text = o.str();
     std::replace(text.begin(), text.end(), '\n', ' ');  // one line per key in the checkpoint
     out.emplace_back(key, text);

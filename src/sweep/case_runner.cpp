@@ -9,6 +9,9 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "restart/checkpoint_file.hpp"
+#include "scenario/scenario.hpp"
+
 extern char** environ;
 
 namespace drumroll::sweep {
@@ -56,13 +59,31 @@ nlohmann::json finished_result(const Case& c, const std::string& dir) {
   return r;
 }
 
+namespace {
+// A case stopped with a checkpoint (SIGTERM, or output.checkpoint_every) continues from it when
+// the checkpoint is of this build and this case's scenario; otherwise the case starts again.
+bool resumable(const SweepSpec& spec, const Case& c, const std::string& dir) {
+  const std::string path = restart::checkpoint_path(dir);
+  if (!fs::exists(path)) return false;
+  try {
+    const Scenario s = load_scenario(spec.base_scenario, c.overrides());
+    restart::check_compatible(restart::read_checkpoint_header(path), path, DRUMROLL_VERSION, s.state_keys);
+    return true;
+  } catch (const std::exception&) {
+    fs::remove(path);
+    return false;
+  }
+}
+}  // namespace
+
 CaseJob start_case(const std::string& exe, const SweepSpec& spec, const Case& c, int threads) {
   CaseJob job{c, spec.out_dir + "/" + c.name};
   fs::create_directories(job.dir);
   fs::remove(job.dir + "/result.json");
+  const bool resume = resumable(spec, c, job.dir);
   write_json_atomically(job.dir + "/case.json", {{"case", c.index}, {"sweep", spec.file},
                                                  {"base", spec.base_scenario}, {"overrides", overrides_json(c.overrides())}});
-  std::vector<std::string> args = {exe, "run", spec.base_scenario, "--out", job.dir, "--quiet",
+  std::vector<std::string> args = {exe, "run", spec.base_scenario, resume ? "--resume" : "--out", job.dir, "--quiet",
                                    "--threads", std::to_string(threads)};
   for (const Override& o : c.overrides()) args.insert(args.end(), {"--set", o.key + "=" + o.value});
   std::vector<char*> argv;
@@ -72,7 +93,7 @@ CaseJob start_case(const std::string& exe, const SweepSpec& spec, const Case& c,
   posix_spawn_file_actions_t files;
   posix_spawn_file_actions_init(&files);
   const std::string log = job.dir + "/log.txt";
-  posix_spawn_file_actions_addopen(&files, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&files, STDOUT_FILENO, log.c_str(), O_WRONLY | O_CREAT | (resume ? O_APPEND : O_TRUNC), 0644);
   posix_spawn_file_actions_adddup2(&files, STDOUT_FILENO, STDERR_FILENO);
   const int rc = posix_spawn(&job.pid, exe.c_str(), &files, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&files);

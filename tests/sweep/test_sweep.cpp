@@ -181,6 +181,42 @@ TEST_CASE("a sweep killed midway resumes without redoing finished cases", "[swee
   for (const auto& c : table(file)) CHECK(c["status"] == "completed");
 }
 
+TEST_CASE("a case stopped by SIGTERM continues from its checkpoint when the sweep is rerun", "[sweep]") {
+  const std::string file = write_sweep("term", kTinyCases);
+  {
+    std::string text = slurp(file);
+    text.insert(text.find("out = "), "parallel = 1\n");
+    std::ofstream(file) << text;
+  }
+  const fs::path out = fs::path(file).parent_path() / "out";
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
+  posix_spawnattr_setpgroup(&attr, 0);
+  std::string exe = DRUMROLL_BINARY, sub = "sweep", arg = file;
+  char* argv[] = {exe.data(), sub.data(), arg.data(), nullptr};
+  pid_t sweep_pid = 0;
+  REQUIRE(posix_spawn(&sweep_pid, exe.c_str(), nullptr, &attr, argv, environ) == 0);
+  posix_spawnattr_destroy(&attr);
+  // The first case's time loop is under way once its run.h5 exists (settling is over).
+  const fs::path running = out / "case_0000" / "run.h5";
+  for (int i = 0; i < 3000 && !fs::exists(running); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  REQUIRE(fs::exists(running));
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  REQUIRE(::kill(sweep_pid, SIGTERM) == 0);  // the sweep forwards it to the running case
+  int status = 0;
+  waitpid(sweep_pid, &status, 0);
+  REQUIRE(fs::exists(out / "case_0000" / "checkpoint.h5"));
+  REQUIRE_FALSE(fs::exists(out / "case_0003" / "result.json"));
+
+  REQUIRE(sh(std::string(DRUMROLL_BINARY) + " sweep " + file + " 2>/dev/null") == 0);
+  std::ifstream in((out / "case_0000" / "summary.json").string());
+  const nlohmann::json s = nlohmann::json::parse(in);
+  CHECK(s["resumed_at_s"].size() == 1);
+  CHECK(s["resumed_at_s"][0].get<double>() > 0.0);
+  for (const auto& c : table(file)) CHECK(c["status"] == "completed");
+}
+
 TEST_CASE("a failed case is reported in the table and does not stop the others", "[sweep]") {
   const std::string file = write_sweep("failed", R"(
 [set]

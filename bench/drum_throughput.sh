@@ -17,7 +17,13 @@ peer=$(cd .. && pwd)/shared/peers/liggghts_drum
 if [ ! -f $out/drum_settled.h5 ]; then
   ./build/drumroll run scenarios/bench_drum.toml --set simulation.t_end=5e-5 --quiet --out $out/drum_settle
 fi
-pss() { /usr/bin/python3 -c "import json,sys; print('%.4g' % json.load(open(sys.argv[1]))['particle_steps_per_second'])" "$1/summary.json"; }
+# Particle-steps per second of a run; refuses a run that did not time the full 50 000-grain bed
+# (a stale or truncated cached bed would otherwise report a meaningless number).
+pss() { /usr/bin/python3 -c "
+import json, sys
+s = json.load(open(sys.argv[1]))
+if s['particles'] != 50000: sys.exit('%s: %d grains, not 50000: delete build/bench/drum_settled.h5 and rerun' % (sys.argv[1], s['particles']))
+print('%.4g' % s['particle_steps_per_second'])" "$1/summary.json"; }
 rotating='angular_velocity=[0,0,20.0]'
 declare -A result
 for threads in 1 2; do

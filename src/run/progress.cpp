@@ -6,8 +6,9 @@
 
 namespace drumroll {
 
-Progress::Progress(double every_seconds, bool quiet)
-    : every_(every_seconds), start_(omp_get_wtime()), last_(start_), quiet_(quiet) {}
+Progress::Progress(double every_seconds, bool quiet, double t_start, std::int64_t step_start)
+    : every_(every_seconds), start_(omp_get_wtime()), last_(start_), t_start_(t_start), last_steps_(step_start),
+      quiet_(quiet) {}
 
 void Progress::update(double t, double t_end, std::int64_t steps, std::size_t particles) {
   if (quiet_ || (steps & 63) != 0) return;  // look at the clock every 64 steps only
@@ -15,7 +16,7 @@ void Progress::update(double t, double t_end, std::int64_t steps, std::size_t pa
   if (now - last_ < every_) return;
   const double rate = static_cast<double>(steps - last_steps_) / (now - last_);
   const double elapsed = now - start_;
-  const double eta = t > 0 ? elapsed * (t_end - t) / t : 0.0;
+  const double eta = t > t_start_ ? elapsed * (t_end - t) / (t - t_start_) : 0.0;
   const int e = static_cast<int>(eta);
   std::fprintf(stderr, "  t = %.4f / %.4f s  %5.1f %%  %.3g steps/s  %.3g particle-steps/s  ETA %02d:%02d:%02d\n", t,
                t_end, 100.0 * t / t_end, rate, rate * static_cast<double>(particles), e / 3600, (e / 60) % 60, e % 60);

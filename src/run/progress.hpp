@@ -6,12 +6,13 @@ namespace drumroll {
 
 class Progress {
  public:
-  Progress(double every_seconds, bool quiet);
+  // The run (or its resumed part) starts from simulated time `t_start` and step `step_start`.
+  Progress(double every_seconds, bool quiet, double t_start = 0, std::int64_t step_start = 0);
   void update(double t, double t_end, std::int64_t steps, std::size_t particles);
   void finish() const {}
 
  private:
-  double every_, start_, last_;
+  double every_, start_, last_, t_start_;
   std::int64_t last_steps_ = 0;
   bool quiet_;
 };

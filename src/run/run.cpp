@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cmath>
 #include <csignal>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 
@@ -121,6 +122,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
     summary.set_container(container_log.get(), motion->mass(), motion->inertia(), c0.kinetic + c0.potential);
   }
 
+  std::int64_t last_sample = -1;  // the step of the newest series row
   double loop_before = 0, total_before = 0;  // wall time of the run before its last resume
   std::vector<double> resumed_at;
   if (resume) {
@@ -131,6 +133,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
     restore_setup(resume->state, scene);
     loop_before = a.real("run.loop_seconds"), total_before = a.real("run.total_seconds");
     resumed_at = a.real_array("run.resumed_at");
+    if (a.integer("run.sampled_at_checkpoint") != 0) last_sample = world.steps();
     resumed_at.push_back(world.time());
     summary.set_resumed_at(resumed_at);
     info << "resumed from " << restart::checkpoint_path(result.out_dir) << " at t = " << world.time() << " s (step "
@@ -149,11 +152,16 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
     a.put("run.loop_seconds", loop_before + omp_get_wtime() - loop_start);
     a.put("run.total_seconds", total_before + omp_get_wtime() - wall_start);
     a.put("run.resumed_at", resumed_at);
+    a.put_int("run.sampled_at_checkpoint", last_sample == world.steps() ? 1 : 0);
     restart::CheckpointHeader h;
     h.drumroll_version = DRUMROLL_VERSION, h.scenario_file = s.file, h.scenario_keys = s.state_keys;
     h.time = world.time(), h.steps = world.steps();
+    const double t0 = omp_get_wtime();
+    const std::string path = restart::checkpoint_path(result.out_dir);
     try {
-      restart::write_checkpoint(restart::checkpoint_path(result.out_dir), h, a);
+      restart::write_checkpoint(path, h, a);
+      info << "checkpoint at t = " << world.time() << " s: " << path << " ("
+           << std::filesystem::file_size(path) / 1e6 << " MB, " << omp_get_wtime() - t0 << " s)\n";
     } catch (const restart::CheckpointError& e) {
       log << "drumroll: warning: " << e.what() << "; the previous checkpoint stays\n";
     }
@@ -177,11 +185,10 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
   };
 
   SignalGuard signals;
-  Progress progress(s.output.progress_every, options.quiet);
+  Progress progress(s.output.progress_every, options.quiet, world.time(), world.steps());
   std::optional<std::string> trouble;
-  std::int64_t last_sample = world.steps();
   if (!resume) {
-    trouble = sample();
+    trouble = sample(), last_sample = world.steps();
     if (snapshot_every > 0) snapshot();
   }
   try {
@@ -229,7 +236,6 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
     // (resume with a larger simulation.t_end). It is written before the last, off-schedule
     // sample below, which a resumed run drops again: its series then matches an uninterrupted one.
     checkpoint();
-    info << "checkpoint written: " << restart::checkpoint_path(result.out_dir) << " (t = " << world.time() << " s)\n";
   }
   if (!trouble && last_sample != world.steps()) trouble = sample();
   if (trouble) {

@@ -185,6 +185,11 @@ TEST_CASE("checkpoints of another scenario, another build or no checkpoint at al
     CHECK(run(kStopScene, with(sets, {{"simulation.t_end", "0.06"}, {"output.series_every", "2e-3"}}), "", dir).status ==
           RunStatus::Completed);
   }
+  SECTION("resuming a finished run with the same t_end leaves its results as they were") {
+    const auto before = datasets(dir);
+    REQUIRE(run(kStopScene, sets, "", dir).status == RunStatus::Completed);
+    CHECK(datasets(dir) == before);
+  }
   SECTION("another build's checkpoint") {
     restart::Checkpoint c = restart::read_checkpoint(restart::checkpoint_path(dir));
     c.header.drumroll_version = "0.0.1";

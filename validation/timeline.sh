@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# The seed's timeline, free and prescribed, with the calibrated ramp and container of
+# scenarios/ramp_release.toml. By default with the cheap proxy fill (4250 spheres, the paper
+# fill's 96 g; ~3 min); PAPER=1 runs the paper scene itself (50 105 super-quadrics; hours:
+# checkpointed every 0.05 s, so rerunning the script resumes where it stopped).
+# Writes into validation/report/timeline_{proxy,paper}/: free/ and prescribed/ runs, the
+# dissipation power history with the events (Fig. 4), snapshot strips coloured by speed (Fig. 2),
+# snapshots at each event coloured by dissipation rate (Figs. 5-7), and table.md against the seed.
+#   bash validation/timeline.sh            # proxy
+#   PAPER=1 bash validation/timeline.sh    # paper scene
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/build.sh
+py=/usr/bin/python3
+if [ -n "${PAPER:-}" ]; then
+  out=validation/report/timeline_paper
+  scenario=scenarios/ramp_release.toml
+  sets=(--set output.checkpoint_every=0.05 --set stop.end_run=false)
+else
+  out=validation/report/timeline_proxy
+  scenario=scenarios/ramp_release_quick.toml
+  # The calibrated experiment of scenarios/ramp_release.toml, with the proxy fill.
+  sets=(--set particles.count=4250 --set ramp.angle_deg=40.0 --set ramp.length=0.4
+        --set container.mass=0.03 --set container.inertia=4.8e-5 --set container.start_distance=0.32
+        --set container.rolling_resistance=2e-4 --set simulation.t_end=1.2 --set stop.end_run=false
+        --set output.snapshot_every=0.02 --set output.checkpoint_every=0.1)
+fi
+mkdir -p $out
+run() {  # run DIR ARGS...: resumes from DIR's checkpoint if a previous attempt left one
+  local dir=$1; shift
+  if [ -f $dir/summary.json ] && grep -q '"status": "\(completed\|stopped\)"' $dir/summary.json; then return; fi
+  if [ -f $dir/checkpoint.h5 ]; then ./build/drumroll run $scenario "$@" --resume $dir
+  else ./build/drumroll run $scenario "$@" --out $dir; fi
+}
+start=$(date +%s)
+run $out/free "${sets[@]}"
+free_time=$(( $(date +%s) - start ))
+start=$(date +%s)
+run $out/prescribed "${sets[@]}" --set motion.mode='"prescribed"' --set motion.kinematics="\"$PWD/$out/free/kinematics.csv\""
+prescribed_time=$(( $(date +%s) - start ))
+echo "wall time: free ${free_time} s, prescribed ${prescribed_time} s (0 if already done)"
+$py validation/timeline_report.py $out
+for mode in free prescribed; do
+  $py validation/render_snapshot.py $out/$mode --all --every 0.16 --out $out/fig2_speed_$mode.png
+  # Figs. 5-7: the snapshots nearest the seed's three events (340, 540, 790 ms; every 20 ms).
+  for event in 17:340ms 27:540ms 39:780ms; do
+    for color in dissipation_normal dissipation_tangential; do
+      $py validation/render_snapshot.py $out/$mode --snapshot ${event%%:*} --color $color \
+        --out $out/event_${event##*:}_${color}_$mode.png
+    done
+  done
+done

@@ -15,7 +15,8 @@ peer=$(cd .. && pwd)/shared/peers/liggghts_drum
 [ -f $out/cyl.stl ] || python3 $peer/make_cylinder_stl.py 0.0375 0.2 96 8 $out/cyl.stl >/dev/null
 # Settle once (cached): the timed runs start from this bed.
 if [ ! -f $out/drum_settled.h5 ]; then
-  ./build/drumroll run scenarios/bench_drum.toml --set simulation.t_end=5e-5 --quiet --out $out/drum_settle
+  ./build/drumroll run scenarios/bench_drum.toml --set simulation.t_end=5e-5 --quiet --out $out/drum_settle \
+    --set particles.save_settled="\"$out/drum_settled.h5\""
 fi
 # Particle-steps per second of a run; refuses a run that did not time the full 50 000-grain bed
 # (a stale or truncated cached bed would otherwise report a meaningless number).

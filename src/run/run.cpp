@@ -191,8 +191,18 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
     trouble = sample(), last_sample = world.steps();
     if (snapshot_every > 0) snapshot();
   }
+  // A run resumed from the checkpoint written at its end keeps the reason it ended.
+  auto ended = [&]() -> std::optional<std::string> {
+    if (!motion) return std::nullopt;
+    if (std::string why = motion->end_reason(); !why.empty()) return why;
+    if (container_log->stopped() && s.stop.end_run) return std::string("the container stopped");
+    return std::nullopt;
+  };
+  if (resume) {
+    if (auto why = ended()) result.status = RunStatus::Stopped, result.message = *why;
+  }
   try {
-    for (std::int64_t n = world.steps(); n < total_steps && !trouble; ++n) {
+    for (std::int64_t n = world.steps(); n < total_steps && !trouble && result.status == RunStatus::Completed; ++n) {
       if (motion) {
         dem::ScopedTimer t(world.profile().coupling);
         motion->before_step(world);
@@ -213,16 +223,9 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
                          " at t = " + std::to_string(world.time()) + " s";
         break;
       }
-      if (motion) {
-        if (std::string why = motion->end_reason(); !why.empty()) {
-          result.status = RunStatus::Stopped;
-          result.message = why;
-          break;
-        }
-      }
-      if (container_log && container_log->stopped() && s.stop.end_run) {
+      if (auto why = ended()) {
         result.status = RunStatus::Stopped;
-        result.message = "the container stopped";
+        result.message = *why;
         break;
       }
       if (checkpoint_every > 0 && k % checkpoint_every == 0 && k < total_steps && !trouble) checkpoint();

@@ -124,6 +124,10 @@ TEST_CASE("a run checkpointed at mid-time and resumed ends bit for bit as the un
   CHECK(r.status == RunStatus::Stopped);
   CHECK(summary(parts)["stopping_distance_m"].is_number());
   require_same_run(whole, parts);
+  // Resumed once more from the checkpoint at its stop, the run stays stopped and unchanged.
+  const auto before = datasets(parts);
+  CHECK(run(kStopScene, with(kQuickStop, {{"output.checkpoint_every", "0.1"}}), "", parts).status == RunStatus::Stopped);
+  CHECK(datasets(parts) == before);
 }
 
 TEST_CASE("a run killed by SIGTERM at any step resumes to the uninterrupted result", "[restart]") {

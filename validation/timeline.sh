@@ -15,7 +15,10 @@ py=/usr/bin/python3
 if [ -n "${PAPER:-}" ]; then
   out=validation/report/timeline_paper
   scenario=scenarios/ramp_release.toml
-  sets=(--set output.checkpoint_every=0.05 --set stop.end_run=false)
+  # The settled bed is also saved on its own: settling (~1 h) happens before the time loop and
+  # is not covered by the checkpoints.
+  sets=(--set output.checkpoint_every=0.05 --set stop.end_run=false
+        --set particles.save_settled="\"$PWD/$out/settled_bed.h5\"")
 else
   out=validation/report/timeline_proxy
   scenario=scenarios/ramp_release_quick.toml

@@ -20,6 +20,9 @@ import h5py
 import matplotlib
 import numpy as np
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import calibrate_timeline  # noqa: E402
+
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
@@ -68,12 +71,8 @@ def grain_speeds(s, snaps, when, r_inner):
 
 
 def rest_time(s, summary):
-    if summary.get("stop_time_s") is not None:
-        return summary["stop_time_s"]
-    t, v = s["t"], np.hypot(s["container_vx"], s["container_vy"])
-    k = int(np.argmax(v))
-    slow = np.where(v[k:] < 0.02)[0]
-    return float(t[k + slow[0]]) if len(slow) else float("nan")
+    """As in the calibration (calibrate_timeline.rest_time), from the 1 ms series."""
+    return calibrate_timeline.rest_time(s["t"], np.hypot(s["container_vx"], s["container_vy"]), summary)
 
 
 def main(out):

@@ -64,6 +64,29 @@ std::string slurp(const std::string& path) {
   return s.str();
 }
 
+// One case at a time, so a kill lands while later cases are still to come.
+std::string one_case_at_a_time(const std::string& file) {
+  std::string text = slurp(file);
+  text.insert(text.find("out = "), "parallel = 1\n");
+  std::ofstream(file) << text;
+  return file;
+}
+
+// `drumroll sweep FILE` in a process group of its own, so one kill can take it and its running case.
+pid_t spawn_sweep_in_own_group(const std::string& file) {
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
+  posix_spawnattr_setpgroup(&attr, 0);
+  std::string exe = DRUMROLL_BINARY, sub = "sweep", arg = file;
+  char* argv[] = {exe.data(), sub.data(), arg.data(), nullptr};
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, exe.c_str(), nullptr, &attr, argv, environ);
+  posix_spawnattr_destroy(&attr);
+  REQUIRE(rc == 0);
+  return pid;
+}
+
 }  // namespace
 
 TEST_CASE("a sweep's cases are the product of its varied values, the last fastest", "[sweep]") {
@@ -145,23 +168,9 @@ TEST_CASE("a sweep under mpirun -np 2 gives the same table as the local run", "[
 }
 
 TEST_CASE("a sweep killed midway resumes without redoing finished cases", "[sweep]") {
-  const std::string file = write_sweep("killed", kTinyCases);
-  {  // one case at a time, so the kill lands while later cases are still to come
-    std::string text = slurp(file);
-    text.insert(text.find("out = "), "parallel = 1\n");
-    std::ofstream(file) << text;
-  }
+  const std::string file = one_case_at_a_time(write_sweep("killed", kTinyCases));
   const fs::path out = fs::path(file).parent_path() / "out";
-  // The sweep in a process group of its own, so one kill takes it and its running case.
-  posix_spawnattr_t attr;
-  posix_spawnattr_init(&attr);
-  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
-  posix_spawnattr_setpgroup(&attr, 0);
-  std::string exe = DRUMROLL_BINARY, sub = "sweep", arg = file;
-  char* argv[] = {exe.data(), sub.data(), arg.data(), nullptr};
-  pid_t sweep_pid = 0;
-  REQUIRE(posix_spawn(&sweep_pid, exe.c_str(), nullptr, &attr, argv, environ) == 0);
-  posix_spawnattr_destroy(&attr);
+  const pid_t sweep_pid = spawn_sweep_in_own_group(file);
   const fs::path first = out / "case_0000" / "result.json";
   for (int i = 0; i < 3000 && !fs::exists(first); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(100));
   REQUIRE(fs::exists(first));
@@ -182,22 +191,9 @@ TEST_CASE("a sweep killed midway resumes without redoing finished cases", "[swee
 }
 
 TEST_CASE("a case stopped by SIGTERM continues from its checkpoint when the sweep is rerun", "[sweep]") {
-  const std::string file = write_sweep("term", kTinyCases);
-  {
-    std::string text = slurp(file);
-    text.insert(text.find("out = "), "parallel = 1\n");
-    std::ofstream(file) << text;
-  }
+  const std::string file = one_case_at_a_time(write_sweep("term", kTinyCases));
   const fs::path out = fs::path(file).parent_path() / "out";
-  posix_spawnattr_t attr;
-  posix_spawnattr_init(&attr);
-  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETPGROUP);
-  posix_spawnattr_setpgroup(&attr, 0);
-  std::string exe = DRUMROLL_BINARY, sub = "sweep", arg = file;
-  char* argv[] = {exe.data(), sub.data(), arg.data(), nullptr};
-  pid_t sweep_pid = 0;
-  REQUIRE(posix_spawn(&sweep_pid, exe.c_str(), nullptr, &attr, argv, environ) == 0);
-  posix_spawnattr_destroy(&attr);
+  const pid_t sweep_pid = spawn_sweep_in_own_group(file);
   // The first case's time loop is under way once its run.h5 exists (settling is over).
   const fs::path running = out / "case_0000" / "run.h5";
   for (int i = 0; i < 3000 && !fs::exists(running); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));

@@ -1,5 +1,7 @@
 #include "dem/superquadric_contact.hpp"
 
+#include "dem/fast_pow.hpp"
+
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
@@ -13,10 +15,50 @@ constexpr int kLineIterations = 30;
 
 double sign(double v) { return v < 0 ? -1.0 : 1.0; }
 
+// Per body axis u = |y_i| / a_i and q = u^(n-1), with F = sum u^n = G^n and its gradient in the
+// body frame. The three powers are one 4-lane log2 and exp2 (fast_pow.hpp).
+struct AxisPowers {
+  Lanes u, q;
+  double f = 0;
+  Vec3 grad_body;
+};
+AxisPowers axis_powers(const SqBody& b, const Vec3& y) {
+  AxisPowers a;
+  const Vec3& h = b.half_axes;
+  a.u = Lanes{std::abs(y[0]) / h[0], std::abs(y[1]) / h[1], std::abs(y[2]) / h[2], 0.0};
+  a.q = pow_lanes(a.u, Lanes{} + (b.n - 1.0));
+  const Lanes p = a.q * a.u;
+  a.f = p[0] + p[1] + p[2];
+  for (int i = 0; i < 3; ++i) a.grad_body[i] = b.n * sign(y[i]) * a.q[i] / h[i];
+  return a;
+}
+
+// F = G^n and its gradient (world frame): zero on the same surface as G - 1, without the n-th
+// root, which is a log and an exp on the critical path of every evaluation.
+struct ShapePower {
+  double f = 0;
+  Vec3 grad = Vec3::Zero();
+};
+ShapePower shape_power(const SqBody& b, const Vec3& x) {
+  ShapePower out;
+  const Vec3 d = x - b.centre;
+  if (b.sphere) {
+    const double ia2 = 1.0 / square(b.half_axes.x());
+    out.f = d.squaredNorm() * ia2;
+    out.grad = 2.0 * ia2 * d;
+    return out;
+  }
+  const AxisPowers a = axis_powers(b, b.rotation.transpose() * d);
+  out.f = a.f;
+  out.grad = b.rotation * a.grad_body;
+  return out;
+}
+
 // Solves G(x0 + t dir) = 1 for t >= 0 where G(x0) = g0 < 1, with gradient grad0 and curvature
 // curv = dir.H.dir there (dir a unit vector). The second-order guess starts Newton within
-// ~(overlap / size)^3 of the root, so one correction is usually all it takes; G is convex along
-// the line, so Newton overshoots at most once; a bracket guards it.
+// ~(overlap / size)^3 of the root, so one correction is usually all it takes. Newton runs on
+// F = G^n, which has the same root: F is convex along the line, so Newton overshoots at most
+// once; a bracket guards it.
 double exit_distance(const SqBody& b, const Vec3& x0, const Vec3& dir, double g0, const Vec3& grad0,
                      double curv = 0.0) {
   double lo = 0, hi = 4.0 * b.bound + (x0 - b.centre).norm();
@@ -24,8 +66,8 @@ double exit_distance(const SqBody& b, const Vec3& x0, const Vec3& dir, double g0
   double t = 0.0;
   if (slope > 0) t = std::min(2.0 * rise / (slope + std::sqrt(slope * slope + 2.0 * std::max(curv, 0.0) * rise)), hi);
   for (int it = 0; it < kLineIterations; ++it) {
-    const Gauge q = gauge(b, x0 + t * dir, false);
-    const double f = q.g - 1.0;
+    const ShapePower q = shape_power(b, x0 + t * dir);
+    const double f = q.f - 1.0;
     if (f == 0.0) return t;
     if (f < 0) lo = t; else hi = t;
     const double df = q.grad.dot(dir);
@@ -56,17 +98,10 @@ Gauge gauge(const SqBody& b, const Vec3& x, bool with_hessian) {
   }
   const Vec3 y = b.rotation.transpose() * d;
   const double n = b.n;
-  // Per axis u = |y|/a, q = u^(n-1) = exp((n-1) ln u), p = u^n = q u: one log and one exp
-  // (glibc's scalar ones, ~8 ns together here, beat Eigen's vectorised array versions 3:1).
-  Vec3 q, u, dF;
-  double F = 0;
-  for (int i = 0; i < 3; ++i) {
-    const double ia = 1.0 / b.half_axes[i];
-    u[i] = std::abs(y[i]) * ia;
-    q[i] = u[i] > 0 ? std::exp((n - 1.0) * std::log(u[i])) : 0.0;
-    F += q[i] * u[i];
-    dF[i] = n * sign(y[i]) * q[i] * ia;
-  }
+  const AxisPowers a = axis_powers(b, y);
+  const double F = a.f;
+  const Vec3& dF = a.grad_body;
+  const Lanes &u = a.u, &q = a.q;
   if (F <= 0) return out;
   out.g = std::exp(std::log(F) / n);
   const double k = out.g / (n * F);
@@ -75,7 +110,7 @@ Gauge gauge(const SqBody& b, const Vec3& x, bool with_hessian) {
   if (with_hessian) {
     Mat3 H = (1.0 / n - 1.0) / F * (dF * dF.transpose());
     for (int i = 0; i < 3; ++i) {
-      const double s = u[i] > 0 ? q[i] / u[i] : (n == 2.0 ? 1.0 : 0.0);  // u^(n-2)
+      const double s = n == 2.0 ? 1.0 : (u[i] > 0 ? q[i] / u[i] : 0.0);  // u^(n-2)
       H(i, i) += n * (n - 1.0) * s / (b.half_axes[i] * b.half_axes[i]);
     }
     out.hess = b.rotation * (k * H) * b.rotation.transpose();

@@ -1,9 +1,9 @@
 #!/usr/bin/python3
 """Markdown table of a fill x friction sweep: stopping distance and time, mean and standard
 deviation over seeds, and how many seeds stopped. A container whose fill has locked ends rocking
-about a rest point without meeting the stop criterion, so for every case the table also gives the
+about a rest point without meeting the speed criterion, so for every case the table also gives the
 centre of its motion over the last second (mean x) and the rocking amplitude there (half the
-range of x).
+range of x); with stop.amplitude set such a run stops by the rocking criterion (counted apart).
 
 Usage: /usr/bin/python3 validation/fill_table.py SWEEP_DIR   (prints the table)
 """
@@ -23,7 +23,9 @@ def main():
     for c in cases:
         try:
             with open(os.path.join(sys.argv[1], c["name"], "summary.json")) as f:
-                box = json.load(f).get("container", {})
+                summary = json.load(f)
+            box = summary.get("container", {})
+            c["stop_kind"] = summary.get("stop_kind")
             c["final_x_m"], c["final_speed"] = box.get("final_x"), box.get("final_speed")
             with h5py.File(os.path.join(sys.argv[1], c["name"], "run.h5"), "r") as f:
                 t, x = f["/series/t"][:], f["/series/container_x"][:]
@@ -44,7 +46,8 @@ def main():
                 return "-"
             return f"{np.mean(v):{fmt}} ± {np.std(v, ddof=1):{fmt}}" if len(v) > 1 else f"{v[0]:{fmt}}"
 
-        print(f"| {n} | {mu} | {len(stopped)}/{len(cs)} | {ms('stopping_distance_m', stopped, '.3f')} | "
+        rocking = sum(c.get("stop_kind") == "rocking" for c in stopped)
+        print(f"| {n} | {mu} | {len(stopped)}/{len(cs)}{f' ({rocking} rocking)' if rocking else ''} | {ms('stopping_distance_m', stopped, '.3f')} | "
               f"{ms('stop_time_s', stopped, '.2f')} | {ms('centre_m', cs, '.3f')} | {ms('amplitude_m', cs, '.4f')} | "
               f"{ms('dissipated_total', cs, '.4f')} | "
               f"{ms('tangential_share', cs, '.3f')} | {ms('wall_time_s', cs, '.0f')} |")

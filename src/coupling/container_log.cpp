@@ -1,5 +1,6 @@
 #include "coupling/container_log.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -20,18 +21,40 @@ void ContainerLog::record(double t, const ContainerSample& c) {
   const double speed = std::hypot(c.vx, c.vy);
   max_speed_ = std::max(max_speed_, speed);
   if (!foot_time_ && c.x >= 0.0) foot_time_ = t;
-  // Stopped: speed and spin stay below their thresholds for the hold time, after having moved.
-  if (!stop_time_ && max_speed_ > stop_.speed) {
-    if (speed < stop_.speed && std::abs(c.omega) < stop_.spin) {
-      if (!below_since_) below_since_ = t;
-      if (t - *below_since_ >= stop_.hold) {
-        stop_time_ = *below_since_;
-        stop_x_ = c.x;
-      }
-    } else {
-      below_since_.reset();
+  // Only a container that has moved can stop (it is released at rest).
+  if (stop_time_ || max_speed_ <= stop_.speed) return;
+  watch_speed(t, speed, c);
+  if (!stop_time_ && stop_.amplitude > 0) watch_rocking(t, c.x);
+}
+
+// Stopped: speed and spin stay below their thresholds for the hold time.
+void ContainerLog::watch_speed(double t, double speed, const ContainerSample& c) {
+  if (speed < stop_.speed && std::abs(c.omega) < stop_.spin) {
+    if (!below_since_) below_since_ = t;
+    if (t - *below_since_ >= stop_.hold) {
+      stop_time_ = *below_since_;
+      stop_x_ = c.x;
     }
+  } else {
+    below_since_.reset();
   }
+}
+
+// Stopped rocking: over the last window the position has stayed within a band of 2 amplitude;
+// the stop is the window's start, the distance the band's centre.
+void ContainerLog::watch_rocking(double t, double x) {
+  if (t < next_rocking_ - 0.5 * dt_) return;
+  next_rocking_ = t + kRockingInterval;
+  recent_x_.push_back({t, x});
+  while (recent_x_.size() > 1 && recent_x_[1][0] <= t - stop_.window + 0.5 * dt_) recent_x_.pop_front();
+  if (recent_x_.front()[0] > t - stop_.window + 0.5 * dt_) return;  // not a full window yet
+  const auto [lo, hi] = std::minmax_element(recent_x_.begin(), recent_x_.end(),
+                                            [](const auto& a, const auto& b) { return a[1] < b[1]; });
+  const double swing = (*hi)[1] - (*lo)[1];
+  if (swing > 2.0 * stop_.amplitude) return;
+  stop_time_ = recent_x_.front()[0];
+  stop_x_ = 0.5 * ((*hi)[1] + (*lo)[1]);
+  rocking_amplitude_ = 0.5 * swing;
 }
 
 void ContainerLog::write_kinematics_csv(const std::string& path) const {
@@ -70,6 +93,10 @@ void ContainerLog::save_state(restart::StateArchive& a) const {
   a.put("log.last", sample_values(last_));
   a.put("log.last_t", last_t_);
   a.put("log.max_speed", max_speed_);
+  std::vector<double> ts, xs;
+  for (const auto& r : recent_x_) ts.push_back(r[0]), xs.push_back(r[1]);
+  a.put("log.recent_t", ts), a.put("log.recent_x", xs);
+  a.put("log.next_rocking", next_rocking_), a.put("log.rocking_amplitude", rocking_amplitude_);
 }
 
 void ContainerLog::restore_state(const restart::StateArchive& a) {
@@ -82,6 +109,14 @@ void ContainerLog::restore_state(const restart::StateArchive& a) {
   last_ = sample_from(a.real_array("log.last"));
   last_t_ = a.real("log.last_t");
   max_speed_ = a.real("log.max_speed");
+  recent_x_.clear();
+  // Checkpoints written before the rocking criterion existed lack its state: it starts empty.
+  if (!a.reals.count("log.recent_t")) return;
+  const auto &ts = a.real_array("log.recent_t"), &xs = a.real_array("log.recent_x");
+  if (ts.size() != xs.size()) throw restart::CheckpointError("checkpoint entries 'log.recent_t/x' differ in length");
+  for (std::size_t k = 0; k < ts.size(); ++k) recent_x_.push_back({ts[k], xs[k]});
+  next_rocking_ = a.real("log.next_rocking");
+  rocking_amplitude_ = a.optional_real("log.rocking_amplitude");
 }
 
 }  // namespace drumroll::coupling

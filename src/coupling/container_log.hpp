@@ -1,6 +1,7 @@
 #pragma once
 // Records the container's motion: every step into run.h5 (/container), every 20 ms into
 // kinematics.csv (t, vx, vy, omega: the format prescribed runs replay), and watches for the stop.
+#include <deque>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,8 +21,12 @@ class ContainerLog {
 
   bool stopped() const { return stop_time_.has_value(); }
   std::optional<double> stop_time() const { return stop_time_; }
-  // Distance rolled along the floor from the ramp's foot (x = 0) at the stop.
+  // Distance rolled along the floor from the ramp's foot (x = 0) at the stop; for a container
+  // stopped rocking, the centre of its swing.
   std::optional<double> stopping_distance() const { return stop_x_; }
+  // Half the swing of a container stopped by the rocking criterion (stop.amplitude); empty if it
+  // stopped by speed or not at all.
+  std::optional<double> rocking_amplitude() const { return rocking_amplitude_; }
   const ContainerSample& last() const { return last_; }
   double max_speed() const { return max_speed_; }
   std::optional<double> foot_time() const { return foot_time_; }
@@ -30,14 +35,20 @@ class ContainerLog {
   void restore_state(const restart::StateArchive& a);
 
   static constexpr double kCsvInterval = 0.02;  // [s], as the paper's measured trace
+  static constexpr double kRockingInterval = 1e-3;  // [s] between the positions the rocking test keeps
 
  private:
+  void watch_speed(double t, double speed, const ContainerSample& c);
+  void watch_rocking(double t, double x);
+
   io::AppendableTable* table_;
   StopDef stop_;
   double dt_;
   std::vector<std::array<double, 4>> csv_;
   double next_csv_ = 0.0;
-  std::optional<double> below_since_, stop_time_, stop_x_, foot_time_;
+  std::optional<double> below_since_, stop_time_, stop_x_, foot_time_, rocking_amplitude_;
+  std::deque<std::array<double, 2>> recent_x_;  // (t, x) over the last stop.window
+  double next_rocking_ = 0.0;
   ContainerSample last_;
   double last_t_ = 0;
   double max_speed_ = 0;

@@ -98,6 +98,8 @@ void SummaryBuilder::write(const std::string& path, const RunResult& r, const Ru
     const coupling::ContainerSample& c = log_->last();
     j["stop_time_s"] = optional_number(log_->stop_time());
     j["stopping_distance_m"] = optional_number(log_->stopping_distance());
+    j["stop_kind"] = !log_->stopped() ? nlohmann::json() : nlohmann::json(log_->rocking_amplitude() ? "rocking" : "at rest");
+    j["rocking_amplitude_m"] = optional_number(log_->rocking_amplitude());
     j["foot_time_s"] = optional_number(log_->foot_time());
     j["energy"]["dissipated_rigid"] = c.dissipated_rigid;
     j["energy"]["container_kinetic"] = c.kinetic;
@@ -135,7 +137,9 @@ void SummaryBuilder::print(std::ostream& o, const RunResult& r) const {
   if (log_) {
     o << "  container: ";
     if (log_->stopping_distance())
-      o << "stopped at t = " << *log_->stop_time() << " s, " << *log_->stopping_distance() << " m along the floor\n";
+      o << "stopped at t = " << *log_->stop_time() << " s, " << *log_->stopping_distance() << " m along the floor"
+        << (log_->rocking_amplitude() ? " (rocking +- " + std::to_string(1e3 * *log_->rocking_amplitude()) + " mm about it)" : "")
+        << "\n";
     else
       o << "did not stop (x = " << log_->last().x << " m, speed " << std::hypot(log_->last().vx, log_->last().vy)
         << " m/s at the end)\n";

@@ -233,6 +233,8 @@ void read_rigid(TableReader& root, Scenario& s, const std::string& file) {
     s.stop.speed = t.number("speed", dim::kVelocity, s.stop.speed, Bounds::positive());
     s.stop.spin = t.number("spin", dim::kRate, s.stop.spin, Bounds::positive());
     s.stop.hold = t.number("hold", dim::kTime, s.stop.hold, Bounds::non_negative());
+    s.stop.amplitude = t.number("amplitude", dim::kLength, s.stop.amplitude, Bounds::non_negative());
+    s.stop.window = t.number("window", dim::kTime, s.stop.window, Bounds::positive());
     s.stop.end_run = t.boolean("end_run", s.stop.end_run);
     t.finish();
   }

@@ -111,6 +111,11 @@ struct StopDef {
   double speed = 5e-3;   // container speed below which it counts as stopped [m/s]
   double spin = 0.2;     // and spin [rad/s]
   double hold = 0.05;    // for this long [s]
+  // Or: it rocks in place. A container whose fill has locked swings about a rest point, slowly
+  // damped, without meeting the speed criterion; it counts as stopped once its position along
+  // the floor has stayed within +-amplitude for `window` (0 = off).
+  double amplitude = 0;  // [m]
+  double window = 0.5;   // [s], longer than a rocking period
   bool end_run = false;  // end the run at the stop (after the hold)
 };
 

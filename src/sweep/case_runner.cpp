@@ -129,6 +129,7 @@ nlohmann::json finish_case(const CaseJob& job, int wait_status) {
   if (!s.is_null()) {
     r["stopping_distance_m"] = s.value("stopping_distance_m", nlohmann::json());
     r["stop_time_s"] = s.value("stop_time_s", nlohmann::json());
+    r["rocking_amplitude_m"] = s.value("rocking_amplitude_m", nlohmann::json());
     r["t_end"] = s.value("t_end", nlohmann::json());
     r["particles"] = s.value("particles", nlohmann::json());
     const nlohmann::json e = s.value("energy", nlohmann::json::object());

@@ -8,7 +8,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* kResultColumns[] = {"status", "stopping_distance_m", "stop_time_s", "final_x_m", "final_speed", "dissipated_total",
+const char* kResultColumns[] = {"status", "stopping_distance_m", "stop_time_s", "rocking_amplitude_m", "final_x_m", "final_speed", "dissipated_total",
                                 "dissipated_normal", "dissipated_tangential", "tangential_share",
                                 "dissipated_rigid", "wall_time_s", "message"};
 

@@ -66,6 +66,8 @@ TEST_CASE("non-physical values are refused", "[scenario]") {
   expect_error(kBase + kSphere + "[contact]\nrestitution = 0\n", {"contact.restitution", "(0, 1]"});
   expect_error(kBase + kSphere + "[contact]\nrestitution = 1.5\n", {"contact.restitution", "1.5", "(0, 1]"});
   expect_error(kBase + kSphere + "[contact.wall]\nfriction = -0.1\n", {"contact.wall.friction", "-0.1"});
+  expect_error(kBase + kSphere + "[stop]\namplitude = -0.002\n", {"stop.amplitude", "-0.002"});
+  expect_error(kBase + kSphere + "[stop]\nwindow = 0\n", {"stop.window", "> 0"});
 }
 
 TEST_CASE("grains outside the container or in a wall are refused", "[scenario]") {

@@ -1,9 +1,10 @@
 #!/usr/bin/python3
 """Markdown table of a fill x friction sweep: stopping distance and time, mean and standard
 deviation over seeds, and how many seeds stopped. A container whose fill has locked ends rocking
-about a rest point without meeting the speed criterion, so for every case the table also gives the
-centre of its motion over the last second (mean x) and the rocking amplitude there (half the
-range of x); with stop.amplitude set such a run stops by the rocking criterion (counted apart).
+about a rest point without meeting the speed criterion, so for a case that did not stop the table
+gives the centre of its motion over the last second (mean x) and the rocking amplitude there (half
+the range of x); with stop.amplitude set such a run stops by the rocking criterion (counted apart)
+and its stopping distance is the centre of the swing.
 
 Usage: /usr/bin/python3 validation/fill_table.py SWEEP_DIR   (prints the table)
 """
@@ -27,14 +28,19 @@ def main():
             box = summary.get("container", {})
             c["stop_kind"] = summary.get("stop_kind")
             c["final_x_m"], c["final_speed"] = box.get("final_x"), box.get("final_speed")
-            with h5py.File(os.path.join(sys.argv[1], c["name"], "run.h5"), "r") as f:
-                t, x = f["/series/t"][:], f["/series/container_x"][:]
-            last = t > t[-1] - 1.0
-            c["centre_m"], c["amplitude_m"] = float(np.mean(x[last])), float(np.ptp(x[last]) / 2)
+            if summary.get("stopping_distance_m") is not None:
+                # Stopped (by speed or rocking): where and how much it still swings there.
+                c["centre_m"] = summary["stopping_distance_m"]
+                c["amplitude_m"] = summary.get("rocking_amplitude_m") or 0.0
+            else:
+                with h5py.File(os.path.join(sys.argv[1], c["name"], "run.h5"), "r") as f:
+                    t, x = f["/series/t"][:], f["/series/container_x"][:]
+                last = t > t[-1] - 1.0
+                c["centre_m"], c["amplitude_m"] = float(np.mean(x[last])), float(np.ptp(x[last]) / 2)
         except OSError:
             pass
         groups[(c["particles.count"], c["contact.friction"])].append(c)
-    print("| grains | friction | stopped | stopping distance [m] | stop time [s] | centre of the last second [m] | "
+    print("| grains | friction | stopped | stopping distance [m] | stop time [s] | where it ends [m] | "
           "rocking amplitude [m] | dissipated [J] | tangential share | wall time [s] |")
     print("|---|---|---|---|---|---|---|---|---|---|")
     for (n, mu), cs in sorted(groups.items()):

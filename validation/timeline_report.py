@@ -117,7 +117,7 @@ def main(out):
             "520-600 ms: median grain speed [m/s]": float(np.mean(g560)),
             "700 ms: free (airborne) grains, 90th pct [m/s]": g700[2],
             "700 ms: wall grains, median [m/s]": g700[1],
-            "container at rest [ms]": 1000 * rest_time(s, summary),
+            "container first at rest (speed < 2 cm/s) [ms]": 1000 * rest_time(s, summary),
             "tangential share of the dissipation": e["tangential_share"],
             "total dissipated by the grains [J]": e["dissipated_total"],
         }
@@ -126,7 +126,7 @@ def main(out):
             "300 ms: median grain speed [m/s]": "1.2 (most grains)",
             "340 ms: free (airborne) grains, 90th pct [m/s]": "1.4", "340 ms: wall grains, median [m/s]": "0.7",
             "520-600 ms: median grain speed [m/s]": "0.8", "700 ms: free (airborne) grains, 90th pct [m/s]": "0.7",
-            "700 ms: wall grains, median [m/s]": "0.2", "container at rest [ms]": "~900",
+            "700 ms: wall grains, median [m/s]": "0.2", "container first at rest (speed < 2 cm/s) [ms]": "~900",
             "tangential share of the dissipation": "2/3", "total dissipated by the grains [J]": "-"}
     lines = ["| quantity | seed | free | prescribed |", "|---|---|---|---|"]
     for k in seed:

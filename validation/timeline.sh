@@ -8,9 +8,12 @@
 # snapshots at each event coloured by dissipation rate (Figs. 5-7), and table.md against the seed.
 #   bash validation/timeline.sh            # proxy
 #   PAPER=1 bash validation/timeline.sh    # paper scene
+# DRUMROLL=path runs another binary (a copy, so rebuilding build/ during the hours-long paper
+# runs cannot touch them).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/build.sh
+[ -n "${DRUMROLL:-}" ] || bash scripts/build.sh
+bin=${DRUMROLL:-./build/drumroll}
 py=/usr/bin/python3
 if [ -n "${PAPER:-}" ]; then
   out=validation/report/timeline_paper
@@ -19,6 +22,9 @@ if [ -n "${PAPER:-}" ]; then
   # is not covered by the checkpoints.
   sets=(--set output.checkpoint_every=0.05 --set stop.end_run=false
         --set particles.save_settled="\"$PWD/$out/settled_bed.h5\"")
+  # The prescribed run starts from the free run's settled bed: the same grains, half an hour saved.
+  prescribed_sets=(--set output.checkpoint_every=0.05 --set stop.end_run=false
+                   --set particles.from="\"$PWD/$out/settled_bed.h5\"")
 else
   out=validation/report/timeline_proxy
   scenario=scenarios/ramp_release_quick.toml
@@ -27,19 +33,20 @@ else
         --set container.mass=0.03 --set container.inertia=4.8e-5 --set container.start_distance=0.32
         --set container.rolling_resistance=2e-4 --set simulation.t_end=1.2 --set stop.end_run=false
         --set output.snapshot_every=0.02 --set output.checkpoint_every=0.1)
+  prescribed_sets=("${sets[@]}")
 fi
 mkdir -p $out
 run() {  # run DIR ARGS...: resumes from DIR's checkpoint if a previous attempt left one
   local dir=$1; shift
   if [ -f $dir/summary.json ] && grep -q '"status": "\(completed\|stopped\)"' $dir/summary.json; then return; fi
-  if [ -f $dir/checkpoint.h5 ]; then ./build/drumroll run $scenario "$@" --resume $dir
-  else ./build/drumroll run $scenario "$@" --out $dir; fi
+  if [ -f $dir/checkpoint.h5 ]; then $bin run $scenario "$@" --resume $dir
+  else $bin run $scenario "$@" --out $dir; fi
 }
 start=$(date +%s)
 run $out/free "${sets[@]}"
 free_time=$(( $(date +%s) - start ))
 start=$(date +%s)
-run $out/prescribed "${sets[@]}" --set motion.mode='"prescribed"' --set motion.kinematics="\"$PWD/$out/free/kinematics.csv\""
+run $out/prescribed "${prescribed_sets[@]}" --set motion.mode='"prescribed"' --set motion.kinematics="\"$PWD/$out/free/kinematics.csv\""
 prescribed_time=$(( $(date +%s) - start ))
 echo "wall time: free ${free_time} s, prescribed ${prescribed_time} s (0 if already done)"
 $py validation/timeline_report.py $out

@@ -57,3 +57,15 @@ TEST_CASE("drumroll run --set overrides keys and writes results", "[cli]") {
   CHECK(fs::exists(out + "/summary.json"));
   CHECK_THAT(o.output, Contains(out));
 }
+
+TEST_CASE("drumroll run reports progress while settling and while running", "[cli]") {
+  const std::string out = (fs::temp_directory_path() / "cli_progress_out").string();
+  const std::string scenario = std::string(DRUMROLL_SOURCE_DIR) + "/scenarios/ramp_release_quick.toml";
+  const Outcome o = shell(std::string(DRUMROLL_BINARY) + " run " + scenario + " --out " + out +
+                          " --threads 1 --set particles.count=300 --set particles.settle_time=0.1"
+                          " --set particles.settle_speed=1e-9 --set simulation.t_end=0.02 --set output.progress_every=0.02");
+  INFO(o.output);
+  CHECK(o.code == 0);
+  CHECK_THAT(o.output, Contains("settling: t = ") && Contains("ETA at most") && Contains("rms grain speed"));
+  CHECK_THAT(o.output, Contains("particle-steps/s  ETA"));
+}

@@ -140,6 +140,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
          << world.steps() << ")\n";
   }
   const double loop_start = omp_get_wtime();
+  const std::int64_t steps_at_start = world.steps();
   auto checkpoint = [&]() {
     dem::ScopedTimer t(world.profile().output);
     if (!std::isfinite(world.energy().mechanical())) return;  // never save a state that blew up
@@ -254,7 +255,9 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
   if (container_log) container_log->write_kinematics_csv(result.out_dir + "/kinematics.csv");
   out->close();
   summary.write(result.out_dir + "/summary.json", result,
-                {loop_time, total_before + omp_get_wtime() - wall_start}, sampler.worst_error());
+                {loop_time, total_before + omp_get_wtime() - wall_start, loop_time - loop_before,
+                 world.steps() - steps_at_start},
+                sampler.worst_error());
   progress.finish();
   summary.print(info, result);
   if (options.profile) print_profile(log, world.profile(), loop_time, world.steps(), world.particles().size());

@@ -56,6 +56,12 @@ void SummaryBuilder::write(const std::string& path, const RunResult& r, const Ru
   j["total_wall_time_s"] = timing.total_seconds;
   j["particle_steps_per_second"] =
       timing.loop_seconds > 0 ? static_cast<double>(world_.steps()) * static_cast<double>(n) / timing.loop_seconds : 0.0;
+  j["this_process"] = {{"steps", timing.process_steps},
+                       {"wall_time_s", timing.process_loop_seconds},
+                       {"particle_steps_per_second", timing.process_loop_seconds > 0
+                                                         ? static_cast<double>(timing.process_steps) * static_cast<double>(n) /
+                                                               timing.process_loop_seconds
+                                                         : 0.0}};
   j["contact_failures"] = world_.contact_failures();
   j["neighbor_rebuilds"] = world_.profile().rebuilds;
   const double initial = world_.initial_energy();

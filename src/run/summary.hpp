@@ -14,6 +14,9 @@ namespace drumroll {
 struct RunTiming {
   double loop_seconds = 0;   // the time loop only
   double total_seconds = 0;  // including set-up and settling
+  // This process alone: a resumed run's totals above include the processes before it.
+  double process_loop_seconds = 0;
+  std::int64_t process_steps = 0;
 };
 
 class SummaryBuilder {

@@ -120,9 +120,14 @@ TEST_CASE("a run checkpointed at mid-time and resumed ends bit for bit as the un
   const auto half = with(kQuickStop, {{"simulation.t_end", "0.25"}, {"output.checkpoint_every", "0.1"}});
   REQUIRE(run(kStopScene, half, parts).status == RunStatus::Completed);
   REQUIRE(fs::exists(parts + "/checkpoint.h5"));
+  const std::int64_t steps_first = summary(parts)["steps"];
   const RunResult r = run(kStopScene, with(kQuickStop, {{"output.checkpoint_every", "0.1"}}), "", parts, 1);
   CHECK(r.status == RunStatus::Stopped);
   CHECK(summary(parts)["stopping_distance_m"].is_number());
+  // The run's totals cover both processes; this_process only the resumed one.
+  const nlohmann::json s = summary(parts);
+  CHECK(s["this_process"]["steps"].get<std::int64_t>() == s["steps"].get<std::int64_t>() - steps_first);
+  CHECK(s["this_process"]["wall_time_s"].get<double>() < s["wall_time_s"].get<double>());
   require_same_run(whole, parts);
   // Resumed once more from the checkpoint at its stop, the run stays stopped and unchanged.
   const auto before = datasets(parts);

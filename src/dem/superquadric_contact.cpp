@@ -24,12 +24,12 @@ struct AxisPowers {
 };
 AxisPowers axis_powers(const SqBody& b, const Vec3& y) {
   AxisPowers a;
-  const Vec3& h = b.half_axes;
-  a.u = Lanes{std::abs(y[0]) / h[0], std::abs(y[1]) / h[1], std::abs(y[2]) / h[2], 0.0};
+  const Vec3& ih = b.inv_half_axes;
+  a.u = Lanes{std::abs(y[0]) * ih[0], std::abs(y[1]) * ih[1], std::abs(y[2]) * ih[2], 0.0};
   a.q = pow_lanes(a.u, Lanes{} + (b.n - 1.0));
   const Lanes p = a.q * a.u;
   a.f = p[0] + p[1] + p[2];
-  for (int i = 0; i < 3; ++i) a.grad_body[i] = b.n * sign(y[i]) * a.q[i] / h[i];
+  for (int i = 0; i < 3; ++i) a.grad_body[i] = b.n * sign(y[i]) * a.q[i] * ih[i];
   return a;
 }
 
@@ -43,7 +43,7 @@ ShapePower shape_power(const SqBody& b, const Vec3& x) {
   ShapePower out;
   const Vec3 d = x - b.centre;
   if (b.sphere) {
-    const double ia2 = 1.0 / square(b.half_axes.x());
+    const double ia2 = square(b.inv_half_axes.x());
     out.f = d.squaredNorm() * ia2;
     out.grad = 2.0 * ia2 * d;
     return out;
@@ -90,8 +90,8 @@ Gauge gauge(const SqBody& b, const Vec3& x, bool with_hessian) {
   if (b.sphere) {
     const double r = d.norm();
     if (r == 0.0) return out;
-    const double inv = 1.0 / (b.half_axes.x() * r);
-    out.g = r / b.half_axes.x();
+    const double inv = b.inv_half_axes.x() / r;
+    out.g = r * b.inv_half_axes.x();
     out.grad = d * inv;
     if (with_hessian) out.hess = (Mat3::Identity() - d * d.transpose() / (r * r)) * inv;
     return out;
@@ -103,15 +103,15 @@ Gauge gauge(const SqBody& b, const Vec3& x, bool with_hessian) {
   const Vec3& dF = a.grad_body;
   const Lanes &u = a.u, &q = a.q;
   if (F <= 0) return out;
-  out.g = std::exp(std::log(F) / n);
-  const double k = out.g / (n * F);
+  out.g = std::exp(std::log(F) * b.inv_n);
+  const double k = out.g * b.inv_n / F;
   const Vec3 grad_body = k * dF;
   out.grad = b.rotation * grad_body;
   if (with_hessian) {
-    Mat3 H = (1.0 / n - 1.0) / F * (dF * dF.transpose());
+    Mat3 H = (b.inv_n - 1.0) / F * (dF * dF.transpose());
     for (int i = 0; i < 3; ++i) {
       const double s = n == 2.0 ? 1.0 : (u[i] > 0 ? q[i] / u[i] : 0.0);  // u^(n-2)
-      H(i, i) += n * (n - 1.0) * s / (b.half_axes[i] * b.half_axes[i]);
+      H(i, i) += n * (n - 1.0) * s * square(b.inv_half_axes[i]);
     }
     out.hess = b.rotation * (k * H) * b.rotation.transpose();
   }

@@ -25,25 +25,25 @@
 
 namespace drumroll::dem {
 
-// A grain prepared for contact tests.
+// A grain prepared for contact tests. The reciprocals are taken once here: a pair's solve
+// evaluates its shape function about four times, each needing 1/a_i and 1/n.
 struct SqBody {
-  Vec3 centre;
-  Mat3 rotation;     // body -> world
-  Vec3 half_axes;
-  double n = 2;
+  SqBody() = default;
+  SqBody(const Vec3& c, const Mat3& r, const Vec3& h, double blockiness, double bound_radius, bool is_sphere)
+      : centre(c), rotation(r), half_axes(h), inv_half_axes(h.cwiseInverse()), n(blockiness), inv_n(1.0 / blockiness),
+        bound(bound_radius), sphere(is_sphere) {}
+  Vec3 centre = Vec3::Zero();
+  Mat3 rotation = Mat3::Identity();  // body -> world
+  Vec3 half_axes = Vec3::Ones();
+  Vec3 inv_half_axes = Vec3::Ones();
+  double n = 2, inv_n = 0.5;
   double bound = 0;  // bounding radius
   bool sphere = false;
 };
 
 inline SqBody superquadric_body(const Particles& p, std::size_t i) {
-  SqBody b;
-  b.centre = p.state.x[i];
-  b.rotation = p.state.q[i].toRotationMatrix();
-  b.half_axes = p.props.half_axes[i];
-  b.n = p.props.blockiness[i];
-  b.bound = p.props.bound_radius[i];
-  b.sphere = p.props.shape[i] == ShapeKind::Sphere;
-  return b;
+  return SqBody(p.state.x[i], p.state.q[i].toRotationMatrix(), p.props.half_axes[i], p.props.blockiness[i],
+                p.props.bound_radius[i], p.props.shape[i] == ShapeKind::Sphere);
 }
 
 struct SuperquadricWarmStart {

@@ -14,11 +14,8 @@ using namespace drumroll::dem;
 namespace {
 
 SqBody body(const Vec3& c, const Quat& q, const Vec3& h, double n) {
-  SqBody b;
-  b.centre = c, b.rotation = q.toRotationMatrix(), b.half_axes = h, b.n = n;
-  b.bound = superquadric_bound_radius(h, n);
-  b.sphere = (n == 2.0 && h.x() == h.y() && h.y() == h.z());
-  return b;
+  return SqBody(c, q.toRotationMatrix(), h, n, superquadric_bound_radius(h, n),
+                n == 2.0 && h.x() == h.y() && h.y() == h.z());
 }
 
 ContactGeometry pair(const SqBody& a, const SqBody& b) {

@@ -70,6 +70,9 @@ def grain_speeds(s, snaps, when, r_inner):
     return float(np.median(v)), float(np.median(v[wall])), float(np.percentile(v[~wall], 90))
 
 
+REST = "container first at rest (speed < 2 cm/s) [ms]"
+
+
 def rest_time(s, summary):
     """As in the calibration (calibrate_timeline.rest_time), from the 1 ms series."""
     return calibrate_timeline.rest_time(s["t"], np.hypot(s["container_vx"], s["container_vy"]), summary)
@@ -117,7 +120,7 @@ def main(out):
             "520-600 ms: median grain speed [m/s]": float(np.mean(g560)),
             "700 ms: free (airborne) grains, 90th pct [m/s]": g700[2],
             "700 ms: wall grains, median [m/s]": g700[1],
-            "container first at rest (speed < 2 cm/s) [ms]": 1000 * rest_time(s, summary),
+            REST: 1000 * rest_time(s, summary),
             "tangential share of the dissipation": e["tangential_share"],
             "total dissipated by the grains [J]": e["dissipated_total"],
         }
@@ -126,7 +129,7 @@ def main(out):
             "300 ms: median grain speed [m/s]": "1.2 (most grains)",
             "340 ms: free (airborne) grains, 90th pct [m/s]": "1.4", "340 ms: wall grains, median [m/s]": "0.7",
             "520-600 ms: median grain speed [m/s]": "0.8", "700 ms: free (airborne) grains, 90th pct [m/s]": "0.7",
-            "700 ms: wall grains, median [m/s]": "0.2", "container first at rest (speed < 2 cm/s) [ms]": "~900",
+            "700 ms: wall grains, median [m/s]": "0.2", REST: "~900",
             "tangential share of the dissipation": "2/3", "total dissipated by the grains [J]": "-"}
     lines = ["| quantity | seed | free | prescribed |", "|---|---|---|---|"]
     for k in seed:

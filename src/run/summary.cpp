@@ -54,14 +54,13 @@ void SummaryBuilder::write(const std::string& path, const RunResult& r, const Ru
   j["threads"] = omp_get_max_threads();
   j["wall_time_s"] = timing.loop_seconds;
   j["total_wall_time_s"] = timing.total_seconds;
-  j["particle_steps_per_second"] =
-      timing.loop_seconds > 0 ? static_cast<double>(world_.steps()) * static_cast<double>(n) / timing.loop_seconds : 0.0;
+  auto particle_steps_per_second = [n](std::int64_t steps, double seconds) {
+    return seconds > 0 ? static_cast<double>(steps) * static_cast<double>(n) / seconds : 0.0;
+  };
+  j["particle_steps_per_second"] = particle_steps_per_second(world_.steps(), timing.loop_seconds);
   j["this_process"] = {{"steps", timing.process_steps},
                        {"wall_time_s", timing.process_loop_seconds},
-                       {"particle_steps_per_second", timing.process_loop_seconds > 0
-                                                         ? static_cast<double>(timing.process_steps) * static_cast<double>(n) /
-                                                               timing.process_loop_seconds
-                                                         : 0.0}};
+                       {"particle_steps_per_second", particle_steps_per_second(timing.process_steps, timing.process_loop_seconds)}};
   j["contact_failures"] = world_.contact_failures();
   j["neighbor_rebuilds"] = world_.profile().rebuilds;
   const double initial = world_.initial_energy();

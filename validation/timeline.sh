@@ -2,7 +2,7 @@
 # The seed's timeline, free and prescribed, with the calibrated ramp and container of
 # scenarios/ramp_release.toml. By default with the cheap proxy fill (4250 spheres, the paper
 # fill's 96 g; ~3 min); PAPER=1 runs the paper scene itself (50 105 super-quadrics; hours:
-# checkpointed every 0.05 s, so rerunning the script resumes where it stopped).
+# checkpointed every 0.02 s, so rerunning the script resumes where it stopped).
 # Writes into validation/report/timeline_{proxy,paper}/: free/ and prescribed/ runs, the
 # dissipation power history with the events (Fig. 4), snapshot strips coloured by speed (Fig. 2),
 # snapshots at each event coloured by dissipation rate (Figs. 5-7), and table.md against the seed.
@@ -20,10 +20,10 @@ if [ -n "${PAPER:-}" ]; then
   scenario=scenarios/ramp_release.toml
   # The settled bed is also saved on its own: settling (~1 h) happens before the time loop and
   # is not covered by the checkpoints.
-  sets=(--set output.checkpoint_every=0.05 --set stop.end_run=false
+  sets=(--set output.checkpoint_every=0.02 --set stop.end_run=false
         --set particles.save_settled="\"$PWD/$out/settled_bed.h5\"")
   # The prescribed run starts from the free run's settled bed: the same grains, half an hour saved.
-  prescribed_sets=(--set output.checkpoint_every=0.05 --set stop.end_run=false
+  prescribed_sets=(--set output.checkpoint_every=0.02 --set stop.end_run=false
                    --set particles.from="\"$PWD/$out/settled_bed.h5\"")
 else
   out=validation/report/timeline_proxy

@@ -37,7 +37,7 @@ std::optional<std::string> SeriesSampler::sample(const dem::World& world, const 
   const double span = t - prev_t_;
   const double pn = span > 0 ? (e.dissipated_normal() - prev_dn_) / span : 0.0;
   const double pt = span > 0 ? (e.dissipated_tangential() - prev_dt_) / span : 0.0;
-  prev_t_ = t, prev_dn_ = e.dissipated_normal(), prev_dt_ = e.dissipated_tangential();
+  prev_dn_ = e.dissipated_normal(), prev_dt_ = e.dissipated_tangential();  // prev_t_: in remember()
   const double err = world.balance_error();
   const double overlap = world.max_overlap_ratio();
   const auto& d = e.dissipated;
@@ -74,10 +74,19 @@ std::optional<std::string> SeriesSampler::sample(const dem::World& world, const 
 }
 
 void SeriesSampler::remember(const dem::Particles& p, double t) {
-  normal_prev_.assign(p.size(), 0), tangential_prev_.assign(p.size(), 0);
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    normal_prev_[p.props.id[i]] = normal_loss(p, i);
-    tangential_prev_[p.props.id[i]] = tangential_loss(p, i);
+  const std::size_t n = p.size();
+  const double span = t - prev_t_;
+  const bool have_prev = normal_prev_.size() == n && span > 0;
+  normal_rate_.assign(n, 0), tangential_rate_.assign(n, 0);
+  normal_prev_.resize(n), tangential_prev_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t id = p.props.id[i];
+    const double normal = normal_loss(p, i), tangential = tangential_loss(p, i);
+    if (have_prev) {
+      normal_rate_[id] = (normal - normal_prev_[id]) / span;
+      tangential_rate_[id] = (tangential - tangential_prev_[id]) / span;
+    }
+    normal_prev_[id] = normal, tangential_prev_[id] = tangential;
   }
   prev_t_ = t;
 }
@@ -86,7 +95,16 @@ io::ParticleFields SeriesSampler::fields(const dem::Particles& p, double t) cons
   io::ParticleFields f;
   f.dissipation_rate_normal.assign(p.size(), 0), f.dissipation_rate_tangential.assign(p.size(), 0);
   const double span = t - prev_t_;
-  if (span <= 0 || normal_prev_.size() != p.size()) return f;
+  if (span <= 0) {
+    // A snapshot on the series grid: the sample at t has just been taken.
+    if (normal_rate_.size() != p.size()) return f;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      f.dissipation_rate_normal[i] = normal_rate_[p.props.id[i]];
+      f.dissipation_rate_tangential[i] = tangential_rate_[p.props.id[i]];
+    }
+    return f;
+  }
+  if (normal_prev_.size() != p.size()) return f;
   for (std::size_t i = 0; i < p.size(); ++i) {
     f.dissipation_rate_normal[i] = (normal_loss(p, i) - normal_prev_[p.props.id[i]]) / span;
     f.dissipation_rate_tangential[i] = (tangential_loss(p, i) - tangential_prev_[p.props.id[i]]) / span;
@@ -98,12 +116,18 @@ void SeriesSampler::save_state(restart::StateArchive& a) const {
   a.put("sampler.prev_t", prev_t_), a.put("sampler.prev_dn", prev_dn_), a.put("sampler.prev_dt", prev_dt_);
   a.put("sampler.worst_error", worst_error_);
   a.put("sampler.normal_prev", normal_prev_), a.put("sampler.tangential_prev", tangential_prev_);
+  a.put("sampler.normal_rate", normal_rate_), a.put("sampler.tangential_rate", tangential_rate_);
 }
 
 void SeriesSampler::restore_state(const restart::StateArchive& a) {
   prev_t_ = a.real("sampler.prev_t"), prev_dn_ = a.real("sampler.prev_dn"), prev_dt_ = a.real("sampler.prev_dt");
   worst_error_ = a.real("sampler.worst_error");
   normal_prev_ = a.real_array("sampler.normal_prev"), tangential_prev_ = a.real_array("sampler.tangential_prev");
+  // Checkpoints written before the rates were kept lack them: the first snapshot on the series
+  // grid after such a resume shows zero rates.
+  normal_rate_.clear(), tangential_rate_.clear();
+  if (!a.reals.count("sampler.normal_rate")) return;
+  normal_rate_ = a.real_array("sampler.normal_rate"), tangential_rate_ = a.real_array("sampler.tangential_rate");
 }
 
 }  // namespace drumroll

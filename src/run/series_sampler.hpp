@@ -21,7 +21,8 @@ class SeriesSampler {
       : s_(s), scene_(scene), summary_(summary) {}
   // Appends a row; returns why the run must stop if it went unstable.
   std::optional<std::string> sample(const dem::World& world, const coupling::ContainerMotion* motion, io::RunOutput& out);
-  // Dissipation rate of each grain since the previous sample.
+  // Dissipation rate of each grain: over the series interval that ended at t when t is a
+  // sample time (a snapshot on the series grid), else since the previous sample.
   io::ParticleFields fields(const dem::Particles& p, double t) const;
   double worst_error() const { return worst_error_; }
 
@@ -38,6 +39,8 @@ class SeriesSampler {
   double worst_error_ = 0;
   // Cumulative losses of each grain at the previous sample, by grain id (the solver reorders).
   std::vector<double> normal_prev_, tangential_prev_;
+  // Each grain's loss rates over the interval that ended at the previous sample, by grain id.
+  std::vector<double> normal_rate_, tangential_rate_;
 };
 
 }  // namespace drumroll

@@ -90,3 +90,35 @@ TEST_CASE("a run at the critical step stops as unstable and leaves valid output"
   CHECK(rows > 1);
   for (double v : ke) CHECK(std::isfinite(v));
 }
+
+TEST_CASE("snapshot dissipation rates sum to the series' dissipation power when both fall on one step", "[io]") {
+  // dt = 10 us puts every snapshot (each 1000 steps) on a series sample (each 100 steps): the
+  // snapshot then shows each grain's losses over the series interval that just ended, whose sum
+  // over the grains is the series row's power exactly (the same losses, summed the other way).
+  const std::string dir = (fs::temp_directory_path() / "drumroll_test_snapshot_rates").string();
+  fs::remove_all(dir);
+  RunOptions opt;
+  opt.out_dir = dir, opt.quiet = true;
+  const RunResult r = run_scenario(
+      parse_scenario(kBed, "bed.toml", {{"simulation.dt", "1e-5"}, {"simulation.t_end", "0.04"}}), opt);
+  REQUIRE(r.status == RunStatus::Completed);
+  io::H5Handle f = io::open_file(dir + "/run.h5", false);
+  std::size_t rows, cols;
+  const auto pn = io::read_doubles(f.get(), "/series/dissipation_power_normal", rows, cols);
+  const auto pt = io::read_doubles(f.get(), "/series/dissipation_power_tangential", rows, cols);
+  REQUIRE(rows == 41);
+  int dissipating = 0;
+  for (int k = 1; k <= 4; ++k) {
+    const std::string g = "/snapshots/00000" + std::to_string(k);
+    const auto rn = io::read_doubles(f.get(), g + "/dissipation_rate_normal", rows, cols);
+    const auto rt = io::read_doubles(f.get(), g + "/dissipation_rate_tangential", rows, cols);
+    double sn = 0, st = 0;
+    for (double v : rn) sn += v;
+    for (double v : rt) st += v;
+    INFO("snapshot " << k << ": series " << pn[10 * k] << " / " << pt[10 * k] << " W, grains " << sn << " / " << st);
+    CHECK(sn == Approx(pn[10 * k]).epsilon(1e-9).margin(1e-15));
+    CHECK(st == Approx(pt[10 * k]).epsilon(1e-9).margin(1e-15));
+    dissipating += pn[10 * k] > 0 && pt[10 * k] > 0;
+  }
+  CHECK(dissipating >= 2);  // the grains land on the plane within the run
+}

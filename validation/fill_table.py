@@ -4,7 +4,8 @@ deviation over seeds, and how many seeds stopped. A container whose fill has loc
 about a rest point without meeting the speed criterion, so for a case that did not stop the table
 gives the centre of its motion over the last second (mean x) and the rocking amplitude there (half
 the range of x); with stop.amplitude set such a run stops by the rocking criterion (counted apart)
-and its stopping distance is the centre of the swing.
+and its stopping distance is the centre of the swing. A container that rolled off the end of the
+floor ends where it left it (floor.length), with no amplitude.
 
 Usage: /usr/bin/python3 validation/fill_table.py SWEEP_DIR   (prints the table)
 """
@@ -28,7 +29,10 @@ def main():
             box = summary.get("container", {})
             c["stop_kind"] = summary.get("stop_kind")
             c["final_x_m"], c["final_speed"] = box.get("final_x"), box.get("final_speed")
-            if summary.get("stopping_distance_m") is not None:
+            if "rolled off" in summary.get("message", ""):
+                # Left the floor: where it left, still moving; no rest point to rock about.
+                c["centre_m"], c["amplitude_m"] = box.get("final_x"), None
+            elif summary.get("stopping_distance_m") is not None:
                 # Stopped (by speed or rocking): where and how much it still swings there.
                 c["centre_m"] = summary["stopping_distance_m"]
                 c["amplitude_m"] = summary.get("rocking_amplitude_m") or 0.0

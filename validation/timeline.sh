@@ -5,7 +5,8 @@
 # checkpointed every 0.02 s, so rerunning the script resumes where it stopped).
 # Writes into validation/report/timeline_{proxy,paper}/: free/ and prescribed/ runs, the
 # dissipation power history with the events (Fig. 4), snapshot strips coloured by speed (Fig. 2),
-# snapshots at each event coloured by dissipation rate (Figs. 5-7), and table.md against the seed.
+# snapshots coloured by dissipation rate at the seed's events and at the run's own peaks
+# (Figs. 5-7), and table.md against the seed.
 #   bash validation/timeline.sh            # proxy
 #   PAPER=1 bash validation/timeline.sh    # paper scene
 # DRUMROLL=path runs another binary (a copy, so rebuilding build/ during the hours-long paper
@@ -52,11 +53,6 @@ echo "wall time: free ${free_time} s, prescribed ${prescribed_time} s (0 if alre
 $py validation/timeline_report.py $out
 for mode in free prescribed; do
   $py validation/render_snapshot.py $out/$mode --all --every 0.16 --out $out/fig2_speed_$mode.png
-  # Figs. 5-7: the snapshots nearest the seed's three events (340, 540, 790 ms; every 20 ms).
-  for event in 17:340ms 27:540ms 39:780ms; do
-    for color in dissipation_normal dissipation_tangential; do
-      $py validation/render_snapshot.py $out/$mode --snapshot ${event%%:*} --color $color \
-        --out $out/event_${event##*:}_${color}_$mode.png
-    done
-  done
+  # Figs. 5-7: at the seed's three events (340, 540, 790 ms) and at this run's own peaks.
+  $py validation/render_events.py $out/$mode
 done

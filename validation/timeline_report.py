@@ -6,9 +6,12 @@ tangential dissipation power, 20 ms means, the seed's events marked) and table.m
 the grain speeds the seed quotes, rest time and tangential share, point by point, and how the
 prescribed run differs from the free one.
 
-Grain speeds from the snapshots (every 20 ms). "Wall grains": centres within one grain diameter
-of the container's inner wall; "free grains": the others, of which the seed's "airborne" ones are
-the fastest: their 90th percentile speed is reported.
+Grain speeds from the snapshots (every 20 ms), each as "lab / container frame": the seed colours
+its grains by speed without naming the frame; the container frame subtracts the container's rigid
+motion (v - V - omega x r). "Wall grains": centres within one grain diameter of the container's
+inner wall; "other grains": the rest. The seed's "airborne" grains are among the other grains but
+we do not know which (a snapshot does not record contacts), so their mean and, as the fast tail,
+their 90th percentile are both given. The seed says "average" for wall grains: the mean.
 
     /usr/bin/python3 validation/timeline_report.py validation/report/timeline_proxy
 """
@@ -35,7 +38,7 @@ def load(run):
         snaps = []
         for name in sorted(f["snapshots"]):
             g = f["snapshots"][name]
-            snaps.append((float(g.attrs["time"]), g["position"][()], g["speed"][()], g["half_axes"][()].mean(axis=1)))
+            snaps.append((float(g.attrs["time"]), g["position"][()], g["velocity"][()], g["half_axes"][()].mean(axis=1)))
     summary = json.load(open(os.path.join(run, "summary.json")))
     return s, snaps, summary
 
@@ -47,35 +50,52 @@ def smooth(t, p, width=0.02):
 
 def peaks(s):
     """Times of the local maxima of the 20 ms mean dissipation power (each the largest within
-    +-30 ms and above 5 % of the overall peak)."""
+    +-30 ms and above 5 % of the overall peak). A maximum within 30 ms of the series' end is not
+    taken: the mean there is over a truncated window (a run that stopped mid-event)."""
     t = s["t"]
     p = smooth(t, s["dissipation_power_normal"] + s["dissipation_power_tangential"])
     w = max(1, int(round(0.03 / np.median(np.diff(t)))))
     out = []
     for i in range(len(p)):
         lo, hi = max(0, i - w), min(len(p), i + w + 1)
-        if p[i] == p[lo:hi].max() and p[i] > 0.05 * p.max() and 0 < i < len(p) - 1:
+        if p[i] == p[lo:hi].max() and p[i] > 0.05 * p.max() and 0 < i < len(p) - 1 - w:
             if not out or t[i] - out[-1] > 0.03:
                 out.append(float(t[i]))
     return out
 
 
 def grain_speeds(s, snaps, when, r_inner):
-    """(median of all, median of wall grains, 90th percentile of the free grains) at time `when`."""
+    """Speeds at the snapshot nearest `when`, in the lab and in the container frame:
+    {frame: (speeds, wall mask)}; None if no snapshot lies within 10 ms (a run still going)."""
     t, x, v, r = min(snaps, key=lambda q: abs(q[0] - when))
-    cx = np.interp(t, s["t"], s["container_x"])
-    cy = np.interp(t, s["t"], s["container_y"])
-    rho = np.hypot(x[:, 0] - cx, x[:, 1] - cy)
-    wall = rho > r_inner - 3.0 * r  # touching the wall (R - r), or at most one diameter further in
-    return float(np.median(v)), float(np.median(v[wall])), float(np.percentile(v[~wall], 90))
+    if abs(t - when) > 0.01:
+        return None
+    cx, cy = (np.interp(t, s["t"], s["container_" + k]) for k in "xy")
+    vx, vy, w = (np.interp(t, s["t"], s["container_" + k]) for k in ("vx", "vy", "omega"))
+    dx, dy = x[:, 0] - cx, x[:, 1] - cy
+    wall = np.hypot(dx, dy) > r_inner - 3.0 * r  # touching the wall (R - r), or at most one diameter further in
+    relative = v - np.column_stack([vx - w * dy, vy + w * dx, np.zeros(len(x))])
+    return {frame: (np.linalg.norm(u, axis=1)[()], wall) for frame, u in (("lab", v), ("container", relative))}
+
+
+def speed_stats(g):
+    """(median of all, mean of wall grains, mean of the others, 90th percentile of the others) per frame."""
+    if g is None:
+        return None
+    return {frame: (float(np.median(u)), float(np.mean(u[wall])), float(np.mean(u[~wall])),
+                    float(np.percentile(u[~wall], 90))) for frame, (u, wall) in g.items()}
 
 
 REST = "container first at rest (speed < 2 cm/s) [ms]"
 
 
-def rest_time(s, summary):
-    """As in the calibration (calibrate_timeline.rest_time), from the 1 ms series."""
-    return calibrate_timeline.rest_time(s["t"], np.hypot(s["container_vx"], s["container_vy"]), summary)
+def rest_time(s):
+    """The first time after the speed's peak that the container moves slower than 2 cm/s (the
+    calibration's definition when no stop was detected), or None."""
+    v = np.hypot(s["container_vx"], s["container_vy"])
+    peak = int(np.argmax(v))
+    slow = np.where(v[peak:] < 0.02)[0]
+    return float(s["t"][peak + slow[0]]) if len(slow) else None
 
 
 def main(out):
@@ -92,12 +112,13 @@ def main(out):
     for t, what in EVENTS:
         ax.axvline(t, color="gray", ls=":")
         ax.text(t, ax.get_ylim()[1] * 0.97, "seed %d ms" % round(1000 * t), ha="center", va="top", fontsize=7)
-    foot = runs["free"][2]["foot_time_s"]
-    ax.axvline(foot, color="k", ls="-.", lw=0.8)
-    ax.text(foot, ax.get_ylim()[1] * 0.88, "foot of the ramp", ha="center", va="top", fontsize=7)
+    foot = runs["free"][2].get("foot_time_s")
+    if foot is not None:
+        ax.axvline(foot, color="k", ls="-.", lw=0.8)
+        ax.text(foot, ax.get_ylim()[1] * 0.88, "foot of the ramp", ha="center", va="top", fontsize=7)
     ax.set_xlabel("t [s]")
     ax.set_ylabel("dissipation power [W] (20 ms mean)")
-    ax.set_xlim(0, 1.2)
+    ax.set_xlim(0, max([0.95] + [r[0]["t"][-1] for r in runs.values()]))
     ax.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "fig4_dissipation_power.png"), dpi=120)
@@ -107,31 +128,40 @@ def main(out):
     for mode, (s, snaps, summary) in runs.items():
         e = summary["energy"]
         pk = peaks(s)
-        g300 = grain_speeds(s, snaps, 0.30, r_inner)
-        g340 = grain_speeds(s, snaps, 0.34, r_inner)
-        g560 = [grain_speeds(s, snaps, t, r_inner)[0] for t in (0.52, 0.54, 0.56, 0.58, 0.60)]
-        g700 = grain_speeds(s, snaps, 0.70, r_inner)
+        at = {when: speed_stats(grain_speeds(s, snaps, when, r_inner)) for when in (0.30, 0.34, 0.52, 0.54, 0.56, 0.58, 0.60, 0.70)}
+
+        def cell(when, k):  # "lab / container" of statistic k at `when` (a tuple: their mean)
+            whens = when if isinstance(when, tuple) else (when,)
+            if any(at[w] is None for w in whens):
+                return "-"
+            return " / ".join("%.2f" % np.mean([at[w][frame][k] for w in whens]) for frame in ("lab", "container"))
+        window = (0.52, 0.54, 0.56, 0.58, 0.60)
+        foot, rest = summary.get("foot_time_s"), rest_time(s)
         res[mode] = {
             "dissipation peaks [ms]": ", ".join("%.0f" % (1000 * t) for t in pk),
-            "foot of the ramp reached [ms]": 1000 * summary["foot_time_s"],
-            "300 ms: median grain speed [m/s]": g300[0],
-            "340 ms: free (airborne) grains, 90th pct [m/s]": g340[2],
-            "340 ms: wall grains, median [m/s]": g340[1],
-            "520-600 ms: median grain speed [m/s]": float(np.mean(g560)),
-            "700 ms: free (airborne) grains, 90th pct [m/s]": g700[2],
-            "700 ms: wall grains, median [m/s]": g700[1],
-            REST: 1000 * rest_time(s, summary),
+            "container axis over the foot of the ramp [ms]": "not reached" if foot is None else 1000 * foot,
+            "300 ms: median grain speed [m/s]": cell(0.30, 0),
+            "340 ms: other grains (airborne among them), mean; 90th pct [m/s]": cell(0.34, 2) + "; " + cell(0.34, 3),
+            "340 ms: wall grains, mean [m/s]": cell(0.34, 1),
+            "520-600 ms: wall grains, mean [m/s]": cell(window, 1),
+            "520-600 ms: other grains, mean; 90th pct [m/s]": cell(window, 2) + "; " + cell(window, 3),
+            "700 ms: other grains (airborne among them), mean; 90th pct [m/s]": cell(0.70, 2) + "; " + cell(0.70, 3),
+            "700 ms: wall grains, mean [m/s]": cell(0.70, 1),
+            REST: "not by %.2f s" % s["t"][-1] if rest is None else 1000 * rest,
             "tangential share of the dissipation": e["tangential_share"],
             "total dissipated by the grains [J]": e["dissipated_total"],
         }
     seed = {"dissipation peaks [ms]": "340, 540 (weak), 790",
-            "foot of the ramp reached [ms]": "~550 (inferred: the second centrifuge starts 'as the container reaches the flat')",
+            "container axis over the foot of the ramp [ms]": "~550 (inferred: the second centrifuge starts 'as the container reaches the flat')",
             "300 ms: median grain speed [m/s]": "1.2 (most grains)",
-            "340 ms: free (airborne) grains, 90th pct [m/s]": "1.4", "340 ms: wall grains, median [m/s]": "0.7",
-            "520-600 ms: median grain speed [m/s]": "0.8", "700 ms: free (airborne) grains, 90th pct [m/s]": "0.7",
-            "700 ms: wall grains, median [m/s]": "0.2", REST: "~900",
+            "340 ms: other grains (airborne among them), mean; 90th pct [m/s]": "1.4 (airborne)",
+            "340 ms: wall grains, mean [m/s]": "0.7",
+            "520-600 ms: wall grains, mean [m/s]": "0.8", "520-600 ms: other grains, mean; 90th pct [m/s]": "0.8 (airborne)",
+            "700 ms: other grains (airborne among them), mean; 90th pct [m/s]": "0.7 (airborne)",
+            "700 ms: wall grains, mean [m/s]": "0.2", REST: "~900",
             "tangential share of the dissipation": "2/3", "total dissipated by the grains [J]": "-"}
-    lines = ["| quantity | seed | free | prescribed |", "|---|---|---|---|"]
+    lines = ["Speeds: lab / container frame (see timeline_report.py).", "",
+             "| quantity | seed | free | prescribed |", "|---|---|---|---|"]
     for k in seed:
         cells = []
         for mode in ("free", "prescribed"):

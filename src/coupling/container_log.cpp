@@ -20,6 +20,7 @@ void ContainerLog::record(double t, const ContainerSample& c) {
   }
   const double speed = std::hypot(c.vx, c.vy);
   max_speed_ = std::max(max_speed_, speed);
+  // The axis over the foot of the ramp (x = 0): the rim meets the floor R tan(theta / 2) later.
   if (!foot_time_ && c.x >= 0.0) foot_time_ = t;
   // Only a container that has moved can stop (it is released at rest).
   if (stop_time_ || max_speed_ <= stop_.speed) return;

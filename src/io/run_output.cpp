@@ -67,6 +67,10 @@ RunOutput::RunOutput(const std::string& dir, const std::vector<std::string>& ser
   } catch (const std::exception& e) {
     series_.reset();
     file_.reset();
+    // The snapshots before the resume are gone with the old file; the new ones keep the numbers
+    // (and so the times) they have in an uninterrupted run.
+    grids_.clear();
+    snapshots_ = snapshots;
     note = h5_path() + " could not be continued (" + e.what() + "); it is kept as run.h5.damaged and a new run.h5 " +
            "is built from the checkpoint's copy of the time series (snapshots before the resume are lost)";
     std::error_code ignored;
@@ -208,6 +212,7 @@ void RunOutput::close() {
 void RunOutput::write_xdmf() const {
   const std::string tmp = dir_ + "/run.xdmf.tmp";
   std::ofstream o(tmp);
+  o.precision(17);  // times of snapshots microseconds apart, late in a long run, stay distinct
   o << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
     << "  <Grid Name=\"snapshots\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
   auto item = [&](const std::string& path, const std::string& field, std::size_t n, int cols) {

@@ -16,7 +16,7 @@
 namespace drumroll::io {
 
 struct ParticleFields {
-  // Per-particle dissipation rates averaged over the last series interval [W].
+  // Per-particle dissipation rates averaged over the last complete series interval [W].
   std::vector<double> dissipation_rate_normal, dissipation_rate_tangential;
 };
 

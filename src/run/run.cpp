@@ -182,7 +182,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
   };
   auto snapshot = [&]() {
     dem::ScopedTimer t(world.profile().output);
-    out->write_snapshot(world.time(), world.particles(), sampler.fields(world.particles(), world.time()));
+    out->write_snapshot(world.time(), world.particles(), sampler.fields(world.particles()));
   };
 
   SignalGuard signals;
@@ -250,7 +250,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
   const double loop_time = loop_before + omp_get_wtime() - loop_start;
   {
     dem::ScopedTimer t(world.profile().output);
-    out->write_final(world.time(), world.particles(), sampler.fields(world.particles(), world.time()));
+    out->write_final(world.time(), world.particles(), sampler.fields(world.particles()));
   }
   if (container_log) container_log->write_kinematics_csv(result.out_dir + "/kinematics.csv");
   out->close();

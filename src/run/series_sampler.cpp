@@ -91,23 +91,13 @@ void SeriesSampler::remember(const dem::Particles& p, double t) {
   prev_t_ = t;
 }
 
-io::ParticleFields SeriesSampler::fields(const dem::Particles& p, double t) const {
+io::ParticleFields SeriesSampler::fields(const dem::Particles& p) const {
   io::ParticleFields f;
   f.dissipation_rate_normal.assign(p.size(), 0), f.dissipation_rate_tangential.assign(p.size(), 0);
-  const double span = t - prev_t_;
-  if (span <= 0) {
-    // A snapshot on the series grid: the sample at t has just been taken.
-    if (normal_rate_.size() != p.size()) return f;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      f.dissipation_rate_normal[i] = normal_rate_[p.props.id[i]];
-      f.dissipation_rate_tangential[i] = tangential_rate_[p.props.id[i]];
-    }
-    return f;
-  }
-  if (normal_prev_.size() != p.size()) return f;
+  if (normal_rate_.size() != p.size()) return f;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    f.dissipation_rate_normal[i] = (normal_loss(p, i) - normal_prev_[p.props.id[i]]) / span;
-    f.dissipation_rate_tangential[i] = (tangential_loss(p, i) - tangential_prev_[p.props.id[i]]) / span;
+    f.dissipation_rate_normal[i] = normal_rate_[p.props.id[i]];
+    f.dissipation_rate_tangential[i] = tangential_rate_[p.props.id[i]];
   }
   return f;
 }
@@ -123,8 +113,8 @@ void SeriesSampler::restore_state(const restart::StateArchive& a) {
   prev_t_ = a.real("sampler.prev_t"), prev_dn_ = a.real("sampler.prev_dn"), prev_dt_ = a.real("sampler.prev_dt");
   worst_error_ = a.real("sampler.worst_error");
   normal_prev_ = a.real_array("sampler.normal_prev"), tangential_prev_ = a.real_array("sampler.tangential_prev");
-  // Checkpoints written before the rates were kept lack them: the first snapshot on the series
-  // grid after such a resume shows zero rates.
+  // Checkpoints written before the rates were kept lack them: snapshots until the next sample
+  // after such a resume show zero rates.
   normal_rate_.clear(), tangential_rate_.clear();
   if (!a.reals.count("sampler.normal_rate")) return;
   normal_rate_ = a.real_array("sampler.normal_rate"), tangential_rate_ = a.real_array("sampler.tangential_rate");

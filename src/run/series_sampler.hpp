@@ -21,9 +21,11 @@ class SeriesSampler {
       : s_(s), scene_(scene), summary_(summary) {}
   // Appends a row; returns why the run must stop if it went unstable.
   std::optional<std::string> sample(const dem::World& world, const coupling::ContainerMotion* motion, io::RunOutput& out);
-  // Dissipation rate of each grain: over the series interval that ended at t when t is a
-  // sample time (a snapshot on the series grid), else since the previous sample.
-  io::ParticleFields fields(const dem::Particles& p, double t) const;
+  // Dissipation rate of each grain over the last complete series interval: the one ending at
+  // the snapshot when it falls on a sample, else at the sample before it. Always one
+  // series_every long (but for a run's last, off-schedule sample), so snapshots compare: a
+  // window cut at the snapshot could be a single step.
+  io::ParticleFields fields(const dem::Particles& p) const;
   double worst_error() const { return worst_error_; }
 
   void save_state(restart::StateArchive& a) const;

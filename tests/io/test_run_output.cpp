@@ -91,16 +91,21 @@ TEST_CASE("a run at the critical step stops as unstable and leaves valid output"
   for (double v : ke) CHECK(std::isfinite(v));
 }
 
-TEST_CASE("snapshot dissipation rates sum to the series' dissipation power when both fall on one step", "[io]") {
-  // dt = 10 us puts every snapshot (each 1000 steps) on a series sample (each 100 steps): the
-  // snapshot then shows each grain's losses over the series interval that just ended, whose sum
-  // over the grains is the series row's power exactly (the same losses, summed the other way).
+TEST_CASE("snapshot dissipation rates are the grains' losses over the last complete series interval", "[io]") {
+  // dt = 10 us: a series sample every 100 steps. A snapshot on a sample shows each grain's losses
+  // over the interval that just ended; one between samples, over the interval before it. Either
+  // way their sum over the grains is that series row's power (the same losses, summed the other
+  // way).
+  const std::string snapshot_every = GENERATE(as<std::string>{}, "0.01", "0.0105");
+  const int snapshot_steps = snapshot_every == "0.01" ? 1000 : 1050;
   const std::string dir = (fs::temp_directory_path() / "drumroll_test_snapshot_rates").string();
   fs::remove_all(dir);
   RunOptions opt;
   opt.out_dir = dir, opt.quiet = true;
-  const RunResult r = run_scenario(
-      parse_scenario(kBed, "bed.toml", {{"simulation.dt", "1e-5"}, {"simulation.t_end", "0.04"}}), opt);
+  const RunResult r = run_scenario(parse_scenario(kBed, "bed.toml",
+                                                  {{"simulation.dt", "1e-5"}, {"simulation.t_end", "0.04"},
+                                                   {"output.snapshot_every", snapshot_every}}),
+                                   opt);
   REQUIRE(r.status == RunStatus::Completed);
   io::H5Handle f = io::open_file(dir + "/run.h5", false);
   std::size_t rows, cols;
@@ -108,17 +113,19 @@ TEST_CASE("snapshot dissipation rates sum to the series' dissipation power when 
   const auto pt = io::read_doubles(f.get(), "/series/dissipation_power_tangential", rows, cols);
   REQUIRE(rows == 41);
   int dissipating = 0;
-  for (int k = 1; k <= 4; ++k) {
+  for (int k = 1; k * snapshot_steps <= 4000; ++k) {
     const std::string g = "/snapshots/00000" + std::to_string(k);
     const auto rn = io::read_doubles(f.get(), g + "/dissipation_rate_normal", rows, cols);
     const auto rt = io::read_doubles(f.get(), g + "/dissipation_rate_tangential", rows, cols);
     double sn = 0, st = 0;
     for (double v : rn) sn += v;
     for (double v : rt) st += v;
-    INFO("snapshot " << k << ": series " << pn[10 * k] << " / " << pt[10 * k] << " W, grains " << sn << " / " << st);
-    CHECK(sn == Approx(pn[10 * k]).epsilon(1e-9).margin(1e-15));
-    CHECK(st == Approx(pt[10 * k]).epsilon(1e-9).margin(1e-15));
-    dissipating += pn[10 * k] > 0 && pt[10 * k] > 0;
+    const int row = k * snapshot_steps / 100;  // the last sample at or before the snapshot
+    INFO("snapshot every " << snapshot_every << " s, snapshot " << k << ": series " << pn[row] << " / " << pt[row]
+                           << " W, grains " << sn << " / " << st);
+    CHECK(sn == Approx(pn[row]).epsilon(1e-9).margin(1e-15));
+    CHECK(st == Approx(pt[row]).epsilon(1e-9).margin(1e-15));
+    dissipating += pn[row] > 0 && pt[row] > 0;
   }
   CHECK(dissipating >= 2);  // the grains land on the plane within the run
 }

@@ -181,6 +181,32 @@ TEST_CASE("a resumed run rebuilds a damaged run.h5 from the checkpoint's copy of
   }
 }
 
+TEST_CASE("a run.h5 that lost a snapshot is rebuilt, and later snapshots keep their numbers and times", "[restart]") {
+  const std::string dir = fresh_dir("dmg_snapshot");
+  const auto sets = with(kQuickStop, {{"stop.end_run", "false"}, {"simulation.t_end", "0.3"}, {"output.snapshot_every", "0.05"}});
+  REQUIRE(run(kStopScene, with(sets, {{"simulation.t_end", "0.15"}, {"output.checkpoint_every", "0.15"}}), dir).status ==
+          RunStatus::Completed);
+  {
+    io::H5Handle f = io::open_file(dir + "/run.h5", true);
+    REQUIRE(H5Ldelete(f.get(), "/snapshots/000001", H5P_DEFAULT) >= 0);
+  }
+  REQUIRE(run(kStopScene, sets, "", dir).status == RunStatus::Completed);
+  CHECK(fs::exists(dir + "/run.h5.damaged"));
+  io::H5Handle f = io::open_file(dir + "/run.h5", false);
+  io::H5Handle g = io::open_group(f.get(), "snapshots");
+  const std::vector<std::string> names = io::member_names(g.get());
+  CHECK(names == std::vector<std::string>{"000004", "000005", "000006"});  // 0.2, 0.25, 0.3 s
+  std::ifstream xdmf_in(dir + "/run.xdmf");
+  const std::string xdmf((std::istreambuf_iterator<char>(xdmf_in)), std::istreambuf_iterator<char>());
+  for (const std::string& name : names) {
+    INFO(name);
+    io::H5Handle s = io::open_group(g.get(), name);
+    CHECK(io::read_attribute_double(s.get(), "time") == Approx(0.05 * std::stoi(name)).margin(1e-4));
+    CHECK_THAT(xdmf, Contains("/snapshots/" + name + "/position"));
+  }
+  for (const char* lost : {"000000", "000001", "000002", "000003"}) CHECK_THAT(xdmf, !Contains(std::string("/snapshots/") + lost));
+}
+
 TEST_CASE("checkpoints of another scenario, another build or no checkpoint at all are refused", "[restart]") {
   const std::string dir = fresh_dir("refuse");
   const auto sets = with(kQuickStop, {{"stop.end_run", "false"}, {"simulation.t_end", "0.05"}, {"output.checkpoint_every", "0.05"}});

@@ -31,10 +31,11 @@ void ContainerLog::record(double t, const ContainerSample& c) {
 // Stopped: speed and spin stay below their thresholds for the hold time.
 void ContainerLog::watch_speed(double t, double speed, const ContainerSample& c) {
   if (speed < stop_.speed && std::abs(c.omega) < stop_.spin) {
-    if (!below_since_) below_since_ = t;
+    if (!below_since_) below_since_ = t, x_below_since_ = c.x;
     if (t - *below_since_ >= stop_.hold) {
+      // Time and place of the same instant: the container may still creep during the hold.
       stop_time_ = *below_since_;
-      stop_x_ = c.x;
+      stop_x_ = x_below_since_;
     }
   } else {
     below_since_.reset();
@@ -90,6 +91,7 @@ void ContainerLog::save_state(restart::StateArchive& a) const {
   a.put("log.csv", rows);
   a.put("log.next_csv", next_csv_);
   a.put("log.below_since", below_since_), a.put("log.stop_time", stop_time_);
+  a.put("log.x_below_since", x_below_since_);
   a.put("log.stop_x", stop_x_), a.put("log.foot_time", foot_time_);
   a.put("log.last", sample_values(last_));
   a.put("log.last_t", last_t_);
@@ -108,6 +110,9 @@ void ContainerLog::restore_state(const restart::StateArchive& a) {
   below_since_ = a.optional_real("log.below_since"), stop_time_ = a.optional_real("log.stop_time");
   stop_x_ = a.optional_real("log.stop_x"), foot_time_ = a.optional_real("log.foot_time");
   last_ = sample_from(a.real_array("log.last"));
+  // Checkpoints from before the stop place was kept lack it: a hold under way then takes the
+  // position at the checkpoint (within the hold's creep, speed x hold, of the right one).
+  x_below_since_ = a.reals.count("log.x_below_since") ? a.real("log.x_below_since") : last_.x;
   last_t_ = a.real("log.last_t");
   max_speed_ = a.real("log.max_speed");
   recent_x_.clear();

@@ -47,6 +47,7 @@ class ContainerLog {
   std::vector<std::array<double, 4>> csv_;
   double next_csv_ = 0.0;
   std::optional<double> below_since_, stop_time_, stop_x_, foot_time_, rocking_amplitude_;
+  double x_below_since_ = 0;  // where the container was at below_since_
   std::deque<std::array<double, 2>> recent_x_;  // (t, x) over the last stop.window
   double next_rocking_ = 0.0;
   ContainerSample last_;

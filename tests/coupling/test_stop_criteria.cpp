@@ -74,6 +74,23 @@ TEST_CASE("a swing wider than the band, or no band at all, does not stop; the sp
   CHECK_FALSE(still.rocking_amplitude());
 }
 
+TEST_CASE("the speed criterion reports where the container was when it came to rest, not after the hold", "[coupling]") {
+  // Rolls at 1 m/s to x = 1 m at t = 1 s, then creeps on at 4 mm/s (below the 5 mm/s threshold):
+  // stopped at t = 1 s, x = 1 m; by the end of the 50 ms hold it has crept 0.2 mm further.
+  const double creep = 4e-3;
+  ContainerLog log(nullptr, StopDef{}, kDt);
+  for (double t = 0; t < 2.0 - 0.5 * kDt; t += kDt) {
+    ContainerSample c;
+    c.vx = t < 1.0 ? 1.0 : creep;
+    c.x = t < 1.0 ? t : 1.0 + creep * (t - 1.0);
+    c.omega = -c.vx / 0.04;
+    log.record(t, c);
+  }
+  REQUIRE(log.stopped());
+  CHECK(*log.stop_time() == Approx(1.0).margin(1.5 * kDt));
+  CHECK(*log.stopping_distance() == Approx(1.0).margin(1.5 * kDt * creep));
+}
+
 TEST_CASE("the rocking criterion continues across a checkpoint exactly", "[coupling]") {
   double t = 0;
   ContainerLog whole(nullptr, rocking_stop(5e-3), kDt);

@@ -99,7 +99,20 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
   const auto pose = coupling::initial_container_pose(s);
   std::optional<dem::Particles> resumed_grains;
   if (resume) resumed_grains = dem::restore_particles(resume->state);
-  Scene scene = build_scene(s, pose, info, resumed_grains ? &*resumed_grains : nullptr);
+  // Signals are caught from here on: settling a paper-sized bed takes half an hour.
+  SignalGuard signals;
+  std::optional<Scene> built;
+  try {
+    built = build_scene(s, pose, info, resumed_grains ? &*resumed_grains : nullptr, [] { return g_signal.load() != 0; });
+  } catch (const SettlingInterrupted& e) {
+    result.status = RunStatus::Interrupted;
+    result.message = "interrupted by signal " + std::to_string(g_signal.load()) + " while settling the bed, at t = " +
+                     std::to_string(e.time) + " s of at most " + std::to_string(s.population.settle_time) +
+                     " s: nothing written, nothing to resume (checkpoints begin with the time loop)";
+    log << "drumroll: " << result.message << "\n";
+    return result;
+  }
+  Scene& scene = *built;
   resumed_grains.reset();
   dem::World& world = *scene.world;
   auto motion = coupling::make_container_motion(s, world, scene.container_wall, info);
@@ -185,7 +198,6 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
     out->write_snapshot(world.time(), world.particles(), sampler.fields(world.particles()));
   };
 
-  SignalGuard signals;
   Progress progress(s.output.progress_every, options.quiet, world.time(), world.steps());
   std::optional<std::string> trouble;
   if (!resume) {

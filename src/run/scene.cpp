@@ -127,7 +127,7 @@ dem::Wall build_container_wall(const Scenario& s, const dem::WallPose& pose) {
 }
 
 Scene build_scene(const Scenario& s, const std::optional<dem::WallPose>& container_pose, std::ostream& log,
-                  const dem::Particles* resumed_grains) {
+                  const dem::Particles* resumed_grains, const std::function<bool()>& interrupted) {
   Scene scene;
   std::vector<dem::Wall> walls = build_walls(s);
   const dem::Wall* container = nullptr;
@@ -205,6 +205,7 @@ Scene build_scene(const Scenario& s, const std::optional<dem::WallPose>& contain
     std::int64_t last_steps = 0;
     while (world.time() < s.population.settle_time) {
       for (std::int64_t k = 0; k < check; ++k) world.step();
+      if (interrupted && interrupted()) throw SettlingInterrupted(world.time());
       info.rms_speed = rms_speed(world.particles());
       if (world.time() >= min_time && info.rms_speed < s.population.settle_speed) break;
       // Settling a paper-sized bed takes half an hour: say how it goes. It ends at settle_time at

@@ -1,9 +1,11 @@
 #pragma once
 // From a validated scenario to a ready-to-run DEM world: walls, grains (explicit, generated and
 // settled, or loaded from a settled bed), contact laws and the time step.
+#include <functional>
 #include <iosfwd>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 
 #include "dem/time_step.hpp"
 #include "dem/world.hpp"
@@ -37,7 +39,15 @@ dem::Wall build_container_wall(const Scenario& s, const dem::WallPose& pose);
 // (when the scenario has a container). Progress of the settling goes to `log`.
 // With `resumed_grains` (a checkpoint's), those grains are used as they are and the world is left
 // uninitialised: the caller restores its state (World::restore_state) before stepping.
+// Settling polls `interrupted` and throws SettlingInterrupted once it returns true.
 Scene build_scene(const Scenario& s, const std::optional<dem::WallPose>& container_pose, std::ostream& log,
-                  const dem::Particles* resumed_grains = nullptr);
+                  const dem::Particles* resumed_grains = nullptr, const std::function<bool()>& interrupted = {});
+
+// Settling was interrupted at simulated time `time`: there is no state worth keeping (the time
+// loop, and with it checkpointing, has not begun).
+struct SettlingInterrupted : std::runtime_error {
+  double time;
+  explicit SettlingInterrupted(double t) : std::runtime_error("interrupted while settling"), time(t) {}
+};
 
 }  // namespace drumroll

@@ -69,3 +69,17 @@ TEST_CASE("drumroll run reports progress while settling and while running", "[cl
   CHECK_THAT(o.output, Contains("settling: t = ") && Contains("ETA at most") && Contains("rms grain speed"));
   CHECK_THAT(o.output, Contains("particle-steps/s  ETA"));
 }
+
+TEST_CASE("a signal while the bed settles stops the run cleanly with exit code 130 and says so", "[cli]") {
+  const std::string out = (fs::temp_directory_path() / "cli_settle_term_out").string();
+  fs::remove_all(out);
+  const std::string scenario = std::string(DRUMROLL_SOURCE_DIR) + "/scenarios/ramp_release_quick.toml";
+  // Settling that would last minutes (no speed is low enough to end it early), stopped after 2 s.
+  const Outcome o = shell("timeout --preserve-status -s TERM 2 " + std::string(DRUMROLL_BINARY) + " run " + scenario +
+                          " --out " + out + " --threads 1 --set particles.count=300 --set particles.settle_time=20"
+                          " --set particles.settle_speed=1e-12");
+  INFO(o.output);
+  CHECK(o.code == 130);
+  CHECK_THAT(o.output, Contains("while settling the bed") && Contains("nothing to resume"));
+  CHECK_FALSE(fs::exists(out + "/run.h5"));
+}

@@ -9,6 +9,7 @@
 # (Figs. 5-7), and table.md against the seed.
 #   bash validation/timeline.sh            # proxy
 #   PAPER=1 bash validation/timeline.sh    # paper scene
+#   PAPER=1 PAPER_DT_FRACTION=0.3 bash validation/timeline.sh   # the paper scene at a larger step
 # DRUMROLL=path runs another binary (a copy, so rebuilding build/ during the hours-long paper
 # runs cannot touch them).
 set -euo pipefail
@@ -19,13 +20,16 @@ py=/usr/bin/python3
 if [ -n "${PAPER:-}" ]; then
   out=validation/report/timeline_paper
   scenario=scenarios/ramp_release.toml
-  # The settled bed is also saved on its own: settling (~1 h) happens before the time loop and
-  # is not covered by the checkpoints.
-  sets=(--set output.checkpoint_every=0.02 --set stop.end_run=false
-        --set particles.save_settled="\"$PWD/$out/settled_bed.h5\"")
-  # The prescribed run starts from the free run's settled bed: the same grains, half an hour saved.
-  prescribed_sets=(--set output.checkpoint_every=0.02 --set stop.end_run=false
-                   --set particles.from="\"$PWD/$out/settled_bed.h5\"")
+  bed=$PWD/$out/settled_bed.h5
+  # Both runs start from one settled bed (the same grains; settling, ~35 min, is not covered by
+  # the checkpoints, so it is done once, on its own).
+  if [ ! -f $bed ]; then
+    $bin run $scenario --out $out/settle --set simulation.t_end=1e-5 --set particles.save_settled="\"$bed\""
+  fi
+  sets=(--set output.checkpoint_every=0.02 --set stop.end_run=false --set particles.from="\"$bed\"")
+  # The scenario's step (0.15 of the critical, the publication step) or another fraction.
+  [ -z "${PAPER_DT_FRACTION:-}" ] || sets+=(--set simulation.dt_fraction=$PAPER_DT_FRACTION)
+  prescribed_sets=("${sets[@]}")
 else
   out=validation/report/timeline_proxy
   scenario=scenarios/ramp_release_quick.toml

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The time-step knob measured on super-quadrics (the speed-accuracy study's time-step rows are
 # spheres): settles one bed of 1500 coarse paper-shaped grains, runs validation/sweeps/sq_time_step.toml
-# (dt_fraction 0.05, 0.1, 0.15, 0.25, two cases at a time) and writes report/sq_time_step/table.md.
-#   bash validation/sq_time_step.sh     (~8 min on 2 cores)
+# (dt_fraction 0.05, 0.1, 0.15, 0.25, 0.3, two cases at a time) and writes report/sq_time_step/table.md.
+#   bash validation/sq_time_step.sh     (~10 min on 2 cores)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh

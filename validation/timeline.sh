@@ -21,7 +21,7 @@ if [ -n "${PAPER:-}" ]; then
   out=validation/report/timeline_paper
   scenario=scenarios/ramp_release.toml
   bed=$PWD/$out/settled_bed.h5
-  # Both runs start from one settled bed (the same grains; settling, ~35 min, is not covered by
+  # Both runs start from one settled bed (the same grains; settling, ~40 min, is not covered by
   # the checkpoints, so it is done once, on its own).
   if [ ! -f $bed ]; then
     $bin run $scenario --out $out/settle --set simulation.t_end=1e-5 --set particles.save_settled="\"$bed\""

@@ -48,14 +48,25 @@ run() {  # run DIR ARGS...: resumes from DIR's checkpoint if a previous attempt 
   else $bin run $scenario "$@" --out $dir; fi
 }
 start=$(date +%s)
-run $out/free "${sets[@]}"
+# A free run of which only the series, summary and trace were kept (its folder is git-ignored
+# and gone) is not rerun: delete $out/free_summary.json to run it again.
+if [ -d $out/free ] || [ ! -f $out/free_summary.json ]; then run $out/free "${sets[@]}"
+else echo "free run: the kept $out/free_{series.h5,summary.json} and kinematics_free.csv"; fi
 free_time=$(( $(date +%s) - start ))
 start=$(date +%s)
-run $out/prescribed "${prescribed_sets[@]}" --set motion.mode='"prescribed"' --set motion.kinematics="\"$PWD/$out/free/kinematics.csv\""
+# The free run's 20 ms trace: from its folder, or the copy kept in the repository when the
+# (git-ignored) folder is gone. The prescribed run ends where the trace does (a free run stopped
+# early leaves a shorter trace).
+kin=$PWD/$out/free/kinematics.csv
+[ -f $kin ] || kin=$PWD/$out/kinematics_free.csv
+trace_end=$(tail -n 1 $kin | cut -d, -f1)
+run $out/prescribed "${prescribed_sets[@]}" --set simulation.t_end=$trace_end \
+  --set motion.mode='"prescribed"' --set motion.kinematics="\"$kin\""
 prescribed_time=$(( $(date +%s) - start ))
 echo "wall time: free ${free_time} s, prescribed ${prescribed_time} s (0 if already done)"
 $py validation/timeline_report.py $out
 for mode in free prescribed; do
+  [ -f $out/$mode/run.h5 ] || continue  # a run of which only the series was kept
   $py validation/render_snapshot.py $out/$mode --all --every 0.16 --out $out/fig2_speed_$mode.png
   # Figs. 5-7: at the seed's three events (340, 540, 790 ms) and at this run's own peaks.
   $py validation/render_events.py $out/$mode

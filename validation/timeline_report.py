@@ -4,7 +4,12 @@
 Writes into OUT (which holds free/ and prescribed/): fig4_dissipation_power.png (normal and
 tangential dissipation power, 20 ms means, the seed's events marked) and table.md: event times,
 the grain speeds the seed quotes, rest time and tangential share, point by point, and how the
-prescribed run differs from the free one.
+prescribed run differs from the free one; with both runs, prescribed_vs_free.png (container
+speed and spin, dissipation power and its difference, cumulative losses).
+
+A run folder that is gone (they are git-ignored: hundreds of MB of snapshots) may be replaced by
+its kept series and summary, OUT/MODE_series.h5 and OUT/MODE_summary.json: everything but the
+grain speeds (which need the snapshots) is then still reported.
 
 Grain speeds from the snapshots (every 20 ms), each as "lab / container frame": the seed colours
 its grains by speed without naming the frame; the container frame subtracts the container's rigid
@@ -32,7 +37,17 @@ import matplotlib.pyplot as plt  # noqa: E402
 EVENTS = [(0.34, "collapse of the first centrifuge"), (0.54, "second centrifuge"), (0.79, "cataracting")]
 
 
-def load(run):
+def load(out, mode):
+    """(series, snapshots, summary) of OUT/MODE/, or of the kept OUT/MODE_series.h5 and
+    OUT/MODE_summary.json (no snapshots), or None."""
+    run = os.path.join(out, mode)
+    if not os.path.exists(os.path.join(run, "summary.json")):
+        kept = os.path.join(out, mode + "_series.h5"), os.path.join(out, mode + "_summary.json")
+        if not all(os.path.exists(k) for k in kept):
+            return None
+        with h5py.File(kept[0], "r") as f:
+            s = {k: f["series"][k][()] for k in f["series"]}
+        return s, [], json.load(open(kept[1]))
     with h5py.File(os.path.join(run, "run.h5"), "r") as f:
         s = {k: f["series"][k][()] for k in f["series"]}
         snaps = []
@@ -66,7 +81,10 @@ def peaks(s):
 
 def grain_speeds(s, snaps, when, r_inner):
     """Speeds at the snapshot nearest `when`, in the lab and in the container frame:
-    {frame: (speeds, wall mask)}; None if no snapshot lies within 10 ms (a run still going)."""
+    {frame: (speeds, wall mask)}; None if no snapshot lies within 10 ms (a run still going, or
+    one of which only the series was kept)."""
+    if not snaps:
+        return None
     t, x, v, r = min(snaps, key=lambda q: abs(q[0] - when))
     if abs(t - when) > 0.01:
         return None
@@ -98,8 +116,77 @@ def rest_time(s):
     return float(s["t"][peak + slow[0]]) if len(slow) else None
 
 
+WINDOWS = [(0.0, 0.2, "rigid-body motion"), (0.2, 0.35, "first centrifuge and its collapse"),
+           (0.35, 0.5, "foot of the ramp"), (0.5, 0.65, "second centrifuge"), (0.65, None, "cataracting to the end")]
+
+
+def compare(free, prescribed, out):
+    """Prescribed against free: prescribed_vs_free.png and the table's lines."""
+    sf, sp = free[0], prescribed[0]
+    n = min(len(sf["t"]), len(sp["t"]))
+    t = sf["t"][:n]
+    cut = {k: v[:n] for k, v in sf.items()}, {k: v[:n] for k, v in sp.items()}
+    speed = [np.hypot(c["container_vx"], c["container_vy"]) for c in cut]
+    power = [c["dissipation_power_normal"] + c["dissipation_power_tangential"] for c in cut]
+    lost = [c["dissipated_normal"] + c["dissipated_tangential"] for c in cut]
+    pf, pp = smooth(t, power[0]), smooth(t, power[1])
+
+    fig, axes = plt.subplots(3, 1, figsize=(8, 8.5), sharex=True)
+    ax = axes[0]
+    for c, v, style, mode in ((cut[0], speed[0], "-", "free"), (cut[1], speed[1], "--", "prescribed")):
+        ax.plot(t, v, "C0" + style, label="speed, " + mode)
+        ax.plot(t, -c["container_omega"] * 0.04, "C2" + style, lw=0.8, label="-omega R_outer, " + mode)
+    ax.set_ylabel("container [m/s]")
+    ax.legend(fontsize=7)
+    ax = axes[1]
+    ax.plot(t, pf, "k-", label="free")
+    ax.plot(t, pp, "C1--", label="prescribed")
+    ax.plot(t, pp - pf, "C3", lw=0.8, label="prescribed - free")
+    ax.axhline(0, color="gray", lw=0.5)
+    ax.set_ylabel("dissipation power [W]\n(20 ms mean)")
+    ax.legend(fontsize=7)
+    ax = axes[2]
+    for c, style, mode in ((cut[0], "-", "free"), (cut[1], "--", "prescribed")):
+        ax.plot(t, c["dissipated_normal"], "C0" + style, label="normal, " + mode)
+        ax.plot(t, c["dissipated_tangential"], "C3" + style, label="tangential, " + mode)
+        ax.plot(t, c["work_walls"], "C2" + style, lw=0.8, label="work of the container on the grains, " + mode)
+    ax.set_ylabel("cumulative [J]")
+    ax.set_xlabel("t [s]")
+    ax.legend(fontsize=7)
+    for ax in axes:
+        for te, _ in EVENTS:
+            ax.axvline(te, color="gray", ls=":", lw=0.8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "prescribed_vs_free.png"), dpi=120)
+
+    dx = np.abs(cut[0]["container_x"] - cut[1]["container_x"])
+    dv = np.abs(speed[0] - speed[1])
+    worst = int(np.argmax(np.abs(pp - pf)))
+    rms = np.sqrt(np.mean((pf - pp) ** 2)) / np.max(pf)
+    ef, ep = free[2]["energy"], prescribed[2]["energy"]
+    lines = ["", "Prescribed against free, to t = %.3f s (the prescribed run replays the free run's 20 ms trace):" % t[-1], "",
+             "- container: position within %.2g mm, speed within %.2g m/s (largest at %.0f ms): the trace is "
+             "the free run's, sampled every 20 ms and interpolated linearly" % (1e3 * dx.max(), dv.max(), 1e3 * t[int(np.argmax(dv))]),
+             "- dissipation power (20 ms mean): %.1f %% of its peak rms; largest difference %+.3f W at %.0f ms "
+             "(free %.3f W)" % (100 * rms, (pp - pf)[worst], 1e3 * t[worst], pf[worst]),
+             "- peaks [ms]: free %s, prescribed %s" % (", ".join("%.0f" % (1e3 * x) for x in peaks(sf)),
+                                                        ", ".join("%.0f" % (1e3 * x) for x in peaks(sp))),
+             "- total dissipated by the grains %+.2f %% (%.4f against %.4f J); tangential share %.3f against %.3f" % (
+                 100 * (ep["dissipated_total"] / ef["dissipated_total"] - 1), ep["dissipated_total"], ef["dissipated_total"],
+                 ep["tangential_share"], ef["tangential_share"]),
+             "- work of the container on the grains: %.4f J prescribed, %.4f J free" % (cut[1]["work_walls"][-1], cut[0]["work_walls"][-1]),
+             "", "| window [ms] | phase | dissipated, free [mJ] | prescribed [mJ] | difference |", "|---|---|---|---|---|"]
+    for lo, hi, what in WINDOWS:
+        i0 = int(np.searchsorted(t, lo))
+        i1 = n - 1 if hi is None else min(n - 1, int(np.searchsorted(t, hi)))
+        e = [l[i1] - l[i0] for l in lost]
+        lines.append("| %.0f-%.0f | %s | %.2f | %.2f | %+.1f %% |" % (1e3 * t[i0], 1e3 * t[i1], what, 1e3 * e[0], 1e3 * e[1],
+                                                                    100 * (e[1] / e[0] - 1) if e[0] > 0 else float("nan")))
+    return lines
+
+
 def main(out):
-    runs = {m: load(os.path.join(out, m)) for m in ("free", "prescribed") if os.path.exists(os.path.join(out, m, "summary.json"))}
+    runs = {m: r for m in ("free", "prescribed") if (r := load(out, m)) is not None}
     r_inner = runs["free"][2]["container"]["inner_radius"]
 
     fig, ax = plt.subplots(figsize=(8, 4))
@@ -170,18 +257,7 @@ def main(out):
         lines.append("| %s | %s | %s | %s |" % (k, seed[k], cells[0], cells[1]))
 
     if "prescribed" in runs:
-        sf, sp = runs["free"][0], runs["prescribed"][0]
-        n = min(len(sf["t"]), len(sp["t"]))
-        dx = np.max(np.abs(sf["container_x"][:n] - sp["container_x"][:n]))
-        pf = smooth(sf["t"][:n], sf["dissipation_power_normal"][:n] + sf["dissipation_power_tangential"][:n])
-        pp = smooth(sp["t"][:n], sp["dissipation_power_normal"][:n] + sp["dissipation_power_tangential"][:n])
-        rms = np.sqrt(np.mean((pf - pp) ** 2)) / np.max(pf)
-        ef, ep = runs["free"][2]["energy"], runs["prescribed"][2]["energy"]
-        lines += ["", "Prescribed against free: container position differs by at most %.2g mm (the trace is the "
-                  "free run's, sampled every 20 ms); the 20 ms dissipation power differs by %.1f %% of its peak "
-                  "(rms); total dissipated %+.1f %%; tangential share %+.3f." % (
-                      1e3 * dx, 100 * rms, 100 * (ep["dissipated_total"] / ef["dissipated_total"] - 1),
-                      ep["tangential_share"] - ef["tangential_share"])]
+        lines += compare(runs["free"], runs["prescribed"], out)
     open(os.path.join(out, "table.md"), "w").write("\n".join(lines) + "\n")
     print("\n".join(lines))
 

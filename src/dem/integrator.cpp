@@ -23,24 +23,30 @@ inline void sin_cos(double x, double& s, double& c) {
   c = 1 - x2 * k2 * (1 - x2 * k12 * (1 - x2 * k30 * (1 - x2 * k56 * (1 - x2 * k90))));
 }
 
-// Rotation about body axis k by the angle that axis's angular velocity sweeps in h: the
+// Rotation about body axis K by the angle that axis's angular velocity sweeps in h: the
 // orientation turns by +phi, the body-frame angular momentum by -phi (dL/dt = L x omega).
-void rotate_about_body_axis(Quat& q, Vec3& L, const Vec3& inertia, int k, double h) {
-  const double phi = h * L[k] / inertia[k];
+// K is a template argument so the quaternion product below touches only the components it
+// changes; with a run-time axis the compiler built the unit vector e_K on the stack and read it
+// back as a vector, a store-forwarding stall that was a quarter of this function's time.
+template <int K>
+void rotate_about_body_axis(Quat& q, Vec3& L, const Vec3& inertia, double h) {
+  constexpr int a = (K + 1) % 3, b = (K + 2) % 3;
+  const double phi = h * L[K] / inertia[K];
   double sh, ch;  // of phi / 2
   sin_cos(0.5 * phi, sh, ch);
   const double s = 2 * sh * ch, c = 1 - 2 * sh * sh;
-  const int a = (k + 1) % 3, b = (k + 2) % 3;
   const double la = L[a], lb = L[b];
   L[a] = c * la + s * lb;
   L[b] = -s * la + c * lb;
-  // q * (ch, sh e_k), written out.
-  const Vec3 v = q.vec();
+  // q * (ch, sh e_K), written out: w' = w ch - v_K sh, v' = w sh e_K + ch v + sh (v x e_K), and
+  // v x e_K has v_b in component a and -v_a in component b.
   const double w = q.w();
-  Vec3 e = Vec3::Zero();
-  e[k] = sh;
-  const Vec3 nv = w * e + ch * v + v.cross(e);
-  q = Quat(w * ch - v.dot(e), nv.x(), nv.y(), nv.z());
+  const Vec3 v = q.vec();
+  Vec3 nv;
+  nv[K] = w * sh + ch * v[K];
+  nv[a] = ch * v[a] + sh * v[b];
+  nv[b] = ch * v[b] - sh * v[a];
+  q = Quat(w * ch - v[K] * sh, nv.x(), nv.y(), nv.z());
 }
 
 inline bool isotropic(const ParticleProperties& pr, std::size_t i) {
@@ -57,11 +63,11 @@ inline void angular_half_kick(const Quat& q, const Vec3& inertia, const Vec3& to
 }  // namespace
 
 void free_rotation(Quat& q, Vec3& L, const Vec3& inertia, double dt) {
-  rotate_about_body_axis(q, L, inertia, 0, 0.5 * dt);
-  rotate_about_body_axis(q, L, inertia, 1, 0.5 * dt);
-  rotate_about_body_axis(q, L, inertia, 2, dt);
-  rotate_about_body_axis(q, L, inertia, 1, 0.5 * dt);
-  rotate_about_body_axis(q, L, inertia, 0, 0.5 * dt);
+  rotate_about_body_axis<0>(q, L, inertia, 0.5 * dt);
+  rotate_about_body_axis<1>(q, L, inertia, 0.5 * dt);
+  rotate_about_body_axis<2>(q, L, inertia, dt);
+  rotate_about_body_axis<1>(q, L, inertia, 0.5 * dt);
+  rotate_about_body_axis<0>(q, L, inertia, 0.5 * dt);
   q.normalize();
 }
 

@@ -26,8 +26,9 @@ inline void sin_cos(double x, double& s, double& c) {
 // Rotation about body axis K by the angle that axis's angular velocity sweeps in h: the
 // orientation turns by +phi, the body-frame angular momentum by -phi (dL/dt = L x omega).
 // K is a template argument so the quaternion product below touches only the components it
-// changes; with a run-time axis the compiler built the unit vector e_K on the stack and read it
-// back as a vector, a store-forwarding stall that was a quarter of this function's time.
+// changes (with a run-time axis the compiler built e_K on the stack and read it back as a
+// vector: perf put a quarter of this function's samples on that reload; the integrate phase of
+// the paper scene was 2 % faster without it, 3.41 s against 3.47 s over 794 steps).
 template <int K>
 void rotate_about_body_axis(Quat& q, Vec3& L, const Vec3& inertia, double h) {
   constexpr int a = (K + 1) % 3, b = (K + 2) % 3;

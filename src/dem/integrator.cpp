@@ -27,8 +27,9 @@ inline void sin_cos(double x, double& s, double& c) {
 // orientation turns by +phi, the body-frame angular momentum by -phi (dL/dt = L x omega).
 // K is a template argument so the quaternion product below touches only the components it
 // changes (with a run-time axis the compiler built e_K on the stack and read it back as a
-// vector: perf put a quarter of this function's samples on that reload; the integrate phase of
-// the paper scene was 2 % faster without it, 3.41 s against 3.47 s over 794 steps).
+// vector: perf put a quarter of this function's samples on that reload; over 800 steps of the
+// paper scene the integrate phase took 3.41 s against 3.47 s from t = 0.12 s and 3.64 s against
+// 3.98 s from t = 0.18 s without it).
 template <int K>
 void rotate_about_body_axis(Quat& q, Vec3& L, const Vec3& inertia, double h) {
   constexpr int a = (K + 1) % 3, b = (K + 2) % 3;

@@ -37,6 +37,10 @@ import matplotlib.pyplot as plt  # noqa: E402
 EVENTS = [(0.34, "collapse of the first centrifuge"), (0.54, "second centrifuge"), (0.79, "cataracting")]
 
 
+def read_series(f):
+    return {k: f["series"][k][()] for k in f["series"]}
+
+
 def load(out, mode):
     """(series, snapshots, summary) of OUT/MODE/, or of the kept OUT/MODE_series.h5 and
     OUT/MODE_summary.json (no snapshots), or None."""
@@ -46,10 +50,9 @@ def load(out, mode):
         if not all(os.path.exists(k) for k in kept):
             return None
         with h5py.File(kept[0], "r") as f:
-            s = {k: f["series"][k][()] for k in f["series"]}
-        return s, [], json.load(open(kept[1]))
+            return read_series(f), [], json.load(open(kept[1]))
     with h5py.File(os.path.join(run, "run.h5"), "r") as f:
-        s = {k: f["series"][k][()] for k in f["series"]}
+        s = read_series(f)
         snaps = []
         for name in sorted(f["snapshots"]):
             g = f["snapshots"][name]
@@ -131,11 +134,12 @@ def compare(free, prescribed, out):
     lost = [c["dissipated_normal"] + c["dissipated_tangential"] for c in cut]
     pf, pp = smooth(t, power[0]), smooth(t, power[1])
 
+    r_outer = free[2]["container"]["outer_radius"]
     fig, axes = plt.subplots(3, 1, figsize=(8, 8.5), sharex=True)
     ax = axes[0]
     for c, v, style, mode in ((cut[0], speed[0], "-", "free"), (cut[1], speed[1], "--", "prescribed")):
         ax.plot(t, v, "C0" + style, label="speed, " + mode)
-        ax.plot(t, -c["container_omega"] * 0.04, "C2" + style, lw=0.8, label="-omega R_outer, " + mode)
+        ax.plot(t, -c["container_omega"] * r_outer, "C2" + style, lw=0.8, label="-omega R_outer, " + mode)
     ax.set_ylabel("container [m/s]")
     ax.legend(fontsize=7)
     ax = axes[1]

@@ -6,15 +6,9 @@
 // mantissa in [sqrt(1/2), sqrt(2)], atanh series to s^23; exp2: fraction in [-1/2, 1/2], Taylor
 // to degree 13). x^p = 2^(p log2 x) then carries a relative error of about |p log2 x| * 2e-16,
 // the same as exp(p log x) with the C library's functions.
-//
-// Written with GCC/Clang vector extensions so the compiler emits the target's SIMD without
-// intrinsics.
-#include <cstdint>
+#include "dem/lanes.hpp"
 
 namespace drumroll::dem {
-
-using Lanes = double __attribute__((vector_size(32)));
-using LaneBits = std::int64_t __attribute__((vector_size(32)));
 
 // log2 of normal positive x (zero or denormal lanes give a finite value below -1022).
 inline Lanes log2_lanes(Lanes x) {

@@ -6,7 +6,10 @@
 // use the symplectic splitting of Dullweber, Leimkuhler & McLachlan (J. Chem. Phys. 107, 1997):
 // half kick of the body-frame angular momentum, then the free rotation over dt split into exact
 // rotations about the body axes x(dt/2) y(dt/2) z(dt) y(dt/2) x(dt/2), then the second half kick.
-// It conserves angular momentum exactly and energy without drift in torque-free motion.
+// It conserves angular momentum exactly and energy without drift in torque-free motion. These
+// grains are updated four at a time (rotation_lanes.hpp). The angular velocity at the end of the
+// step, for the dashpots, is extrapolated with the current torque; for a full inertia tensor that
+// neglects the gyroscopic term, an O(dt) correction to a dt/2 extrapolation.
 #include "dem/particles.hpp"
 
 namespace drumroll::dem {
@@ -16,14 +19,6 @@ namespace drumroll::dem {
 double kick_drift(Particles& p, double dt);
 // v += dt/2 f/m; angular half kick.
 void kick(Particles& p, double dt);
-
-// Angular acceleration of grain i under its current torque, world frame. Used to predict the
-// angular velocity at the end of the step for the dashpots (exact for spheres; for a full
-// inertia tensor it neglects the gyroscopic term, an O(dt) correction to a dt/2 extrapolation).
-inline Vec3 angular_acceleration(const ParticleProperties& pr, const ParticleState& s, std::size_t i) {
-  if (pr.shape[i] == ShapeKind::Sphere) return pr.inv_inertia[i].x() * s.torque[i];
-  return s.q[i] * pr.inv_inertia[i].cwiseProduct(s.q[i].conjugate() * s.torque[i]);
-}
 
 // Exact torque-free rotation of one body over dt, DLM splitting (exposed for tests).
 void free_rotation(Quat& q, Vec3& angular_momentum_body, const Vec3& inertia, double dt);

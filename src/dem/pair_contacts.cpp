@@ -17,10 +17,19 @@ void World::compute_pair_contacts(double dt_history) {
   const ContactLaw& law = pp_law_;
   const Vec3 gravity = settings_.gravity;
 
+  const double dt = settings_.dt;
+  if (has_superquadrics_) {
+    sq_bodies_.resize(n);
+    sq_spin_reach_.resize(n);
+  }
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     s.f[i] = pr.mass[i] * gravity;
     s.torque[i] = Vec3::Zero();
+    if (has_superquadrics_) {
+      sq_bodies_[i] = superquadric_body(particles_, i);
+      sq_spin_reach_[i] = 2.0 * s.omega[i].norm() * pr.bound_radius[i] * dt;
+    }
   }
 
   const std::int64_t slabs = static_cast<std::int64_t>(nlist_.slab_start.size()) - 1;
@@ -30,7 +39,6 @@ void World::compute_pair_contacts(double dt_history) {
     for (std::int64_t slab = parity; slab < slabs; slab += 2) {
       for (std::int64_t i = nlist_.slab_start[slab]; i < nlist_.slab_start[slab + 1]; ++i) {
         const bool sphere_i = pr.shape[i] == ShapeKind::Sphere;
-        const SqBody body_i = has_superquadrics_ ? superquadric_body(particles_, i) : SqBody{};
         const Vec3 xi = s.x[i], vi = s.v[i], wi = s.omega[i];
         const Vec3 vi_end = s.v_end[i], wi_end = s.omega_end[i];
         const double ri = pr.bound_radius[i], inv_mi = pr.inv_mass[i];
@@ -45,14 +53,17 @@ void World::compute_pair_contacts(double dt_history) {
             touching = sphere_sphere(xi, ri, s.x[j], pr.bound_radius[j], g);
           } else {
             SuperquadricWarmStart& warm = pair_warm_[k];
-            if (warm.slack > 0) {  // known to be apart: skip the solve while the margin lasts
-              warm.slack -= separation_loss(vi, wi, ri, s.v[j], s.omega[j], pr.bound_radius[j],
-                                            std::min(pr.half_axes[i].minCoeff(), pr.half_axes[j].minCoeff()), settings_.dt);
-            }
-            if (warm.slack > 0) {
+            const double reach = ri + pr.bound_radius[j];
+            if ((s.x[j] - xi).squaredNorm() >= reach * reach) {
+              // Bounding spheres apart. The slack is not kept up to date meanwhile, so it is
+              // void; the bound it would take from the spheres is ~0 where they start to overlap.
+              if (warm.slack != 0) warm.slack = 0;
               touching = false;
+            } else if (warm.slack > 0 &&
+                       (warm.slack -= separation_loss(vi - s.v[j], sq_spin_reach_[i] + sq_spin_reach_[j], dt)) > 0) {
+              touching = false;  // known to be apart: no solve while the margin lasts
             } else {
-              const SqResult res = superquadric_pair(body_i, superquadric_body(particles_, j), warm, g);
+              const SqResult res = superquadric_pair(sq_bodies_[i], sq_bodies_[j], warm, g);
               failures += (res == SqResult::Failed);
               touching = res == SqResult::Touching;
             }

@@ -184,7 +184,7 @@ SqResult superquadric_pair(const SqBody& A, const SqBody& B, SuperquadricWarmSta
     // Warm: accept after a step below 3e-3 of the grain size (an error ~1e-5 of it, a normal off
     // by ~1e-5 rad). Grains move ~1e-3 of their size per step, so a warm solve usually ends after
     // its first step, and the next step's solve refines it: the error does not accumulate.
-    if ((X - A.centre).norm() < reach && (X - B.centre).norm() < reach)
+    if ((X - A.centre).squaredNorm() < reach * reach && (X - B.centre).squaredNorm() < reach * reach)
       converged = solve_midway(A, B, X, lambda, ga, gb, 1e-3);
   }
   if (!converged) {  // cold start on the line of centres, split in the ratio of the bounding radii
@@ -201,11 +201,21 @@ SqResult superquadric_pair(const SqBody& A, const SqBody& B, SuperquadricWarmSta
   warm.lambda = lambda;
   warm.valid = true;
   const double level = 0.5 * (ga.g + gb.g);
-  warm.slack = std::max(level - 1.0, 0.0);
-  if (level >= 1.0) return SqResult::Apart;
-
-  // Common normal (from B into A), then the two surface points on the normal line through X.
+  // Common normal (from B into A).
   const Vec3 n = (gb.grad.normalized() - ga.grad.normalized()).normalized();
+  if (level >= 1.0) {
+    // The plane through X normal to n separates the grains' level sets G = level, which touch
+    // there. By Euler's theorem for the degree-one gauge, the level set of A reaches
+    // (X - c_A).(-n) along -n and A itself 1/level of that, so A is (1 - 1/level) (X - c_A).(-n)
+    // short of the plane; likewise B. Their sum is the distance bound below. The solve's own
+    // error (a step below 1e-3 of the smaller grain, so X within ~1e-6 of it) is taken off.
+    const double gap = (1.0 - 1.0 / level) * (A.centre - B.centre).dot(n) - 1e-5 * std::min(A.bound, B.bound);
+    warm.slack = std::max(gap, 0.0);
+    return SqResult::Apart;
+  }
+  warm.slack = 0.0;
+
+  // The two surface points on the normal line through X.
   const double ta = exit_distance(A, X, -n, ga.g, ga.grad, n.dot(ga.hess * n));
   const double tb = exit_distance(B, X, n, gb.g, gb.grad, n.dot(gb.hess * n));
   g.normal = n;

@@ -49,18 +49,17 @@ inline SqBody superquadric_body(const Particles& p, std::size_t i) {
 struct SuperquadricWarmStart {
   Vec3 midway_body = Vec3::Zero();  // last midway point in the lower-index grain's body frame
   double lambda = 1.0;
-  // How far apart the pair is known to be, in gauge units: max(G_A, G_B) >= 1 + slack
-  // everywhere. It shrinks with the grains' motion; while positive no solve is needed.
+  // A lower bound on the distance between the two grains [m]. It shrinks with the grains'
+  // motion; while positive no solve is needed.
   double slack = 0.0;
   bool valid = false;
 };
 
-// Bound on how much the pair's separation (in gauge units) can shrink over dt: every point of a
-// grain moves at most |v| dt + |omega| dt (2 bound) relative to the other's centre, and a gauge
-// changes by at most 1/a_min per unit of distance.
-inline double separation_loss(const Vec3& va, const Vec3& wa, double bound_a, const Vec3& vb, const Vec3& wb,
-                              double bound_b, double min_half_axis, double dt) {
-  return ((va - vb).norm() + 2.0 * (wa.norm() * bound_a + wb.norm() * bound_b)) * dt / min_half_axis;
+// Bound on how much the distance between two grains can shrink over dt: every point of a grain
+// moves at most |v| dt + |omega| dt bound relative to the other's centre; spin_reach is the sum of
+// the two grains' 2 |omega| bound dt (twice: the angular velocity changes within the step).
+inline double separation_loss(const Vec3& relative_velocity, double spin_reach, double dt) {
+  return relative_velocity.norm() * dt + spin_reach;
 }
 
 enum class SqResult { Apart, Touching, Failed };

@@ -114,6 +114,11 @@ class World {
   std::vector<ContactHistory> pair_history_;
   WallContactList wall_list_;
   std::vector<SuperquadricWarmStart> pair_warm_;  // aligned with the list; empty without SQs
+  // Per grain when there are super-quadrics, refreshed at the start of each pair pass: the grain
+  // prepared for contact tests (rotation matrix, reciprocals; each grain is in about ten pairs)
+  // and 2 |omega| bound dt, its part of separation_loss.
+  std::vector<SqBody> sq_bodies_;
+  std::vector<double> sq_spin_reach_;
   bool has_superquadrics_ = false;
   std::atomic<std::int64_t> sq_failures_{0};
 

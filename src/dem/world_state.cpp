@@ -84,7 +84,9 @@ void World::save_state(restart::StateArchive& a) const {
     const double v[6] = {w.midway_body.x(), w.midway_body.y(), w.midway_body.z(), w.lambda, w.slack, w.valid ? 1.0 : 0.0};
     std::copy(v, v + 6, warm.begin() + 6 * k);
   }
-  a.put(kC + "pair_warm", warm);
+  // "pair_warm_distance": the slack is a distance [m]; "pair_warm" (older checkpoints) held it in
+  // gauge units.
+  a.put(kC + "pair_warm_distance", warm);
   a.put_int_array(kC + "wall_start", wall_list_.start);
   std::vector<std::int64_t> cand(2 * wall_list_.candidate.size());
   for (std::size_t k = 0; k < wall_list_.candidate.size(); ++k)
@@ -131,11 +133,13 @@ void World::restore_state(const restart::StateArchive& a) {
   nlist_.restore_positions_at_build(a.vec3_array(kC + "pair_x_at_build", n));
   if (nlist_.start.size() != n + 1) throw restart::CheckpointError("checkpoint pair list does not match the grains");
   pair_history_ = history_from(a.real_array(kC + "pair_history"), nlist_.partner.size(), kC + "pair_history");
-  const auto& warm = a.real_array(kC + "pair_warm");
+  // An older checkpoint's slack is in other units: it is dropped (each pair is solved again once).
+  const bool slack_is_distance = a.reals.count(kC + "pair_warm_distance") > 0;
+  const auto& warm = a.real_array(kC + (slack_is_distance ? "pair_warm_distance" : "pair_warm"));
   pair_warm_.assign(warm.size() / 6, SuperquadricWarmStart{});
   for (std::size_t k = 0; k < pair_warm_.size(); ++k) {
     const double* v = warm.data() + 6 * k;
-    pair_warm_[k] = {Vec3(v[0], v[1], v[2]), v[3], v[4], v[5] != 0.0};
+    pair_warm_[k] = {Vec3(v[0], v[1], v[2]), v[3], slack_is_distance ? v[4] : 0.0, v[5] != 0.0};
   }
   wall_list_ = WallContactList{};
   wall_list_.start = a.int_array_as<std::int32_t>(kC + "wall_start");

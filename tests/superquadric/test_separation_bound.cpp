@@ -1,0 +1,148 @@
+// The distance by which the pair loop skips super-quadric solves (superquadric_contact.hpp): the
+// bound a midway solve records for a pair found apart must never exceed the true distance
+// between the grains (a skipped solve would miss a contact), it must stay below it while the
+// grains move and the loop takes separation_loss off every step, and it must not be trivially
+// small.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <random>
+
+#include "dem/superquadric_contact.hpp"
+#include "dem/superquadric_geometry.hpp"
+
+using namespace drumroll;
+using namespace drumroll::dem;
+
+namespace {
+
+struct Grain {
+  Vec3 x, v = Vec3::Zero(), w = Vec3::Zero(), h;
+  Quat q;
+  double n;
+  SqBody body() const { return SqBody(x, q.toRotationMatrix(), h, n, superquadric_bound_radius(h, n), false); }
+};
+
+// Grains of the paper's distribution: major half axis 0.4-0.8 mm, aspect 0.8-1, blockiness 2.5-5.
+Grain random_grain(std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Grain g;
+  const double a = 0.4e-3 + 0.4e-3 * u(rng);
+  g.h = Vec3(a, a * (0.8 + 0.2 * u(rng)), a * (0.8 + 0.2 * u(rng)));
+  g.n = 2.5 + 2.5 * u(rng);
+  g.q = Quat(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5).normalized();
+  g.x = Vec3::Zero();
+  return g;
+}
+
+Vec3 random_direction(std::mt19937& rng) {
+  std::normal_distribution<double> g(0.0, 1.0);
+  return Vec3(g(rng), g(rng), g(rng)).normalized();
+}
+
+bool touching(const Grain& a, const Grain& b) {
+  SuperquadricWarmStart warm;  // cold: solved to round-off
+  ContactGeometry g;
+  const SqResult r = superquadric_pair(a.body(), b.body(), warm, g);
+  REQUIRE(r != SqResult::Failed);
+  return r == SqResult::Touching;
+}
+
+// The distance bound is a lower bound iff no translation of B shorter than it makes the grains
+// touch: tried towards A's centre and in 24 random directions.
+void require_no_contact_within(const Grain& a, const Grain& b, double distance, std::mt19937& rng) {
+  const double reach = 0.999 * distance;
+  Grain moved = b;
+  moved.x = b.x + reach * (a.x - b.x).normalized();
+  REQUIRE_FALSE(touching(a, moved));
+  for (int k = 0; k < 24; ++k) {
+    moved.x = b.x + reach * random_direction(rng);
+    REQUIRE_FALSE(touching(a, moved));
+  }
+}
+
+// The translation of B towards A's centre at which the grains start to touch (bisection).
+double approach_to_contact(const Grain& a, const Grain& b) {
+  const Vec3 towards = (a.x - b.x).normalized();
+  double lo = 0, hi = (a.x - b.x).norm();
+  Grain moved = b;
+  while (hi - lo > 1e-10) {
+    const double mid = 0.5 * (lo + hi);
+    moved.x = b.x + mid * towards;
+    (touching(a, moved) ? hi : lo) = mid;
+  }
+  return lo;
+}
+
+void rotate(Quat& q, const Vec3& w, double dt) {
+  const double angle = w.norm() * dt;
+  if (angle > 0) q = (Quat(Eigen::AngleAxisd(angle, w.normalized())) * q).normalized();
+}
+
+}  // namespace
+
+TEST_CASE("a super-quadric pair found apart records a lower bound on its distance, not a trivial one", "[superquadric]") {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int pairs = 0, warm_pairs = 0;
+  double worst_ratio = 1.0;
+  for (int trial = 0; trial < 800; ++trial) {
+    const Grain a = random_grain(rng);
+    Grain b = random_grain(rng);
+    const double ra = a.body().bound, rb = b.body().bound;
+    b.x = (0.55 + 0.45 * u(rng)) * (ra + rb) * random_direction(rng);  // bounding spheres overlap
+    SuperquadricWarmStart warm;
+    ContactGeometry g;
+    if (superquadric_pair(a.body(), b.body(), warm, g) != SqResult::Apart || !warm.valid) continue;
+    ++pairs;
+    REQUIRE(warm.slack >= 0);
+    require_no_contact_within(a, b, warm.slack, rng);
+    // Not trivial: the approach along the line of centres bounds the distance from above.
+    const double approach = approach_to_contact(a, b);
+    REQUIRE(warm.slack <= approach);
+    worst_ratio = std::min(worst_ratio, warm.slack / approach);
+    // The loop's usual case: the warm solve one step later, after a small move (accepted early).
+    b.x += 1e-3 * rb * random_direction(rng);
+    b.q = (Quat(Eigen::AngleAxisd(1e-3, random_direction(rng))) * b.q).normalized();
+    if (superquadric_pair(a.body(), b.body(), warm, g) == SqResult::Apart) {
+      ++warm_pairs;
+      require_no_contact_within(a, b, warm.slack, rng);
+    }
+  }
+  INFO("pairs " << pairs << ", warm " << warm_pairs << ", worst bound / approach " << worst_ratio);
+  REQUIRE(pairs > 100);
+  REQUIRE(warm_pairs > 100);
+  CHECK(worst_ratio > 0.8);  // measured 0.92
+}
+
+TEST_CASE("the distance bound less the per-step loss stays below the distance of moving grains", "[superquadric]") {
+  // Translation dominated, spin dominated (a rotating elongated grain sweeps its tips towards the
+  // other) and both; 1e-5 s steps, the grains closing in.
+  std::mt19937 rng(5);
+  const double dt = 1e-5;
+  struct Motion { double speed, spin; };
+  for (const Motion m : {Motion{0.5, 0.0}, Motion{0.0, 300.0}, Motion{0.3, 200.0}}) {
+    int tracked = 0;
+    for (int trial = 0; trial < 40 && tracked < 6; ++trial) {
+      Grain a = random_grain(rng), b = random_grain(rng);
+      a.h.x() *= 1.6;  // elongated, so that spin closes the gap
+      b.x = 0.9 * (a.body().bound + b.body().bound) * random_direction(rng);
+      SuperquadricWarmStart warm;
+      ContactGeometry g;
+      if (superquadric_pair(a.body(), b.body(), warm, g) != SqResult::Apart || warm.slack <= 0) continue;
+      ++tracked;
+      a.v = m.speed * (b.x - a.x).normalized();
+      b.v = -a.v;
+      a.w = m.spin * random_direction(rng), b.w = m.spin * random_direction(rng);
+      double predicted = warm.slack;
+      for (int step = 0; step < 400 && predicted > 0; ++step) {
+        const double spin_reach = 2.0 * dt * (a.w.norm() * a.body().bound + b.w.norm() * b.body().bound);
+        predicted -= separation_loss(a.v - b.v, spin_reach, dt);
+        a.x += dt * a.v, b.x += dt * b.v;
+        rotate(a.q, a.w, dt), rotate(b.q, b.w, dt);
+        if (predicted > 0 && step % 10 == 0) require_no_contact_within(a, b, predicted, rng);
+      }
+    }
+    REQUIRE(tracked == 6);
+  }
+}

@@ -13,31 +13,35 @@ inline bool isotropic(const ParticleProperties& pr, std::size_t i) {
   return pr.shape[i] == ShapeKind::Sphere;
 }
 
+// Bit k set: grain 4 block + k exists and has a full inertia tensor.
+int anisotropic_members(const Particles& p, std::size_t block) {
+  int members = 0;
+  const std::size_t first = 4 * block, end = std::min(first + 4, p.size());
+  for (std::size_t i = first; i < end; ++i)
+    if (!isotropic(p.props, i)) members |= 1 << (i - first);
+  return members;
+}
+
 // The grains of one block of four indices with a full inertia tensor, loaded into lanes (the
 // others, and the indices past the end, get a harmless identity rotation) and stored back.
 // Every such grain takes this path, whatever its neighbours and the thread count, so its
 // arithmetic is the same in every run.
 struct AnisotropicBlock {
   std::size_t first = 0;
-  int members = 0;  // bit k: index first + k is an anisotropic grain
+  int members = 0;
   QuatLanes q{lanes(1.0), {{Lanes{}, Lanes{}, Lanes{}}}};
   Vec3Lanes omega{{Lanes{}, Lanes{}, Lanes{}}}, torque = omega;
   Vec3Lanes inertia{{lanes(1.0), lanes(1.0), lanes(1.0)}}, inv_inertia = inertia;
 
-  AnisotropicBlock(const Particles& p, std::size_t block) : first(4 * block) {
-    const std::size_t end = std::min(first + 4, p.size());
-    for (std::size_t i = first; i < end; ++i) {
-      if (isotropic(p.props, i)) continue;
-      const int k = static_cast<int>(i - first);
-      members |= 1 << k;
+  AnisotropicBlock(const Particles& p, std::size_t block, int members_mask) : first(4 * block), members(members_mask) {
+    for_each([&](std::size_t i, int k) {
       set_lane(q, k, p.state.q[i]);
       set_lane(omega, k, p.state.omega[i]);
       set_lane(torque, k, p.state.torque[i]);
       set_lane(inertia, k, p.props.inertia[i]);
       set_lane(inv_inertia, k, p.props.inv_inertia[i]);
-    }
+    });
   }
-  bool empty() const { return members == 0; }
   template <class F>
   void for_each(F&& f) const {
     for (int k = 0; k < 4; ++k)
@@ -92,8 +96,9 @@ double kick_drift(Particles& p, double dt) {
       s.q[i] = Quat(q0.w() + dq.w(), q0.x() + dq.x(), q0.y() + dq.y(), q0.z() + dq.z()).normalized();
       s.omega_end[i] = s.omega[i] + h * pr.inv_inertia[i].x() * s.torque[i];
     }
-    AnisotropicBlock g(p, block);
-    if (g.empty()) continue;
+    const int members = anisotropic_members(p, block);
+    if (members == 0) continue;
+    AnisotropicBlock g(p, block, members);
     Vec3Lanes L = g.kicked_momentum(h);
     free_rotation(g.q, L, g.inv_inertia, dt);
     const Vec3Lanes omega = g.angular_velocity(L);
@@ -119,8 +124,9 @@ void kick(Particles& p, double dt) {
       s.v[i] += h * pr.inv_mass[i] * s.f[i];
       if (isotropic(pr, i)) s.omega[i] += h * pr.inv_inertia[i].x() * s.torque[i];
     }
-    const AnisotropicBlock g(p, block);
-    if (g.empty()) continue;
+    const int members = anisotropic_members(p, block);
+    if (members == 0) continue;
+    const AnisotropicBlock g(p, block, members);
     const Vec3Lanes omega = g.angular_velocity(g.kicked_momentum(h));
     g.for_each([&](std::size_t i, int k) { s.omega[i] = lane_of(omega, k); });
   }

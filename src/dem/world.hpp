@@ -115,7 +115,7 @@ class World {
   WallContactList wall_list_;
   std::vector<SuperquadricWarmStart> pair_warm_;  // aligned with the list; empty without SQs
   // Per grain when there are super-quadrics, refreshed at the start of each pair pass: the grain
-  // prepared for contact tests (rotation matrix, reciprocals; each grain is in about ten pairs)
+  // prepared for contact tests (rotation matrix, reciprocals; each grain is in about a dozen pairs)
   // and 2 |omega| bound dt, its part of separation_loss.
   std::vector<SqBody> sq_bodies_;
   std::vector<double> sq_spin_reach_;

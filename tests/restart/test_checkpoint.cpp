@@ -135,6 +135,23 @@ TEST_CASE("a run checkpointed at mid-time and resumed ends bit for bit as the un
   CHECK(datasets(parts) == before);
 }
 
+TEST_CASE("a super-quadric run resumed from a checkpoint ends bit for bit as the uninterrupted run", "[restart]") {
+  // The pair loop's warm starts (midway points, skip distances) are part of the state: a resumed
+  // run that lost the midway points would start its solves elsewhere and drift from the
+  // uninterrupted one at round-off (restoring them as invalid fails this test; dropping only the
+  // skip distances does not, in a scene this small and short).
+  const std::string scene = DRUMROLL_SOURCE_DIR "/scenarios/ramp_release.toml";
+  const std::vector<Override> few = {{"particles.count", "100"},          {"particles.major_axis_min", "3e-3"},
+                                     {"particles.major_axis_max", "5e-3"}, {"particles.settle_time", "0.05"},
+                                     {"container.start_distance", "0.03"}, {"simulation.dt_fraction", "0.3"},
+                                     {"simulation.t_end", "0.06"},         {"output.checkpoint_every", "0.01"}};
+  const std::string whole = fresh_dir("sq_whole"), parts = fresh_dir("sq_parts");
+  REQUIRE(run(scene, few, whole).status == RunStatus::Completed);
+  REQUIRE(run(scene, with(few, {{"simulation.t_end", "0.025"}}), parts).status == RunStatus::Completed);
+  REQUIRE(run(scene, few, "", parts, 1).status == RunStatus::Completed);
+  require_same_run(whole, parts);
+}
+
 TEST_CASE("a run killed by SIGTERM at any step resumes to the uninterrupted result", "[restart]") {
   const std::string whole = fresh_dir("term_whole"), killed = fresh_dir("term_killed");
   const std::vector<Override> sets = with(kQuickStop, {{"stop.end_run", "false"}, {"simulation.t_end", "0.8"}});

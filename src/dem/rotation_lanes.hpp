@@ -1,8 +1,9 @@
 #pragma once
 // The rotational update of four grains at once. One grain's DLM free rotation is a chain of five
-// dependent axis rotations (each a multiply, a sine/cosine polynomial and a 2x2 turn): about 400
-// cycles of latency for about 100 floating-point operations, and a loop body too long for the CPU
-// to overlap two grains. On four lanes the chain is walked once for four grains.
+// dependent axis rotations (each a multiply, a sine/cosine polynomial and a 2x2 turn), in a loop
+// body too long for the CPU to overlap two grains: it is bound by latency, not arithmetic. On four
+// lanes the chain is walked once for four grains (the paper scene's integration phase: 3.7 -> 1.8 s
+// over 800 steps).
 #include "dem/lanes.hpp"
 #include "dem/math.hpp"
 

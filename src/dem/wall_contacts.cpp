@@ -138,7 +138,8 @@ void World::wall_contacts_of(std::size_t i, double dt_history, Vec3& f, Vec3& to
   };
 
   const bool sq = pr.shape[i] != ShapeKind::Sphere;
-  const SqBody body = sq ? superquadric_body(particles_, i) : SqBody{};
+  static const SqBody kNoBody;
+  const SqBody& body = sq ? sq_bodies_[i] : kNoBody;  // prepared by the pair pass of this step
   auto sq_touching = [&](SqResult res) {
     if (res == SqResult::Failed) ++sq_failures_;
     return res == SqResult::Touching;

@@ -114,9 +114,10 @@ class World {
   std::vector<ContactHistory> pair_history_;
   WallContactList wall_list_;
   std::vector<SuperquadricWarmStart> pair_warm_;  // aligned with the list; empty without SQs
-  // Per grain when there are super-quadrics, refreshed at the start of each pair pass: the grain
-  // prepared for contact tests (rotation matrix, reciprocals; each grain is in about a dozen pairs)
-  // and 2 |omega| bound dt, its part of separation_loss.
+  // Per grain when there are super-quadrics, refreshed at the start of each pair pass (which
+  // compute_forces runs before the wall pass, which uses them too): the grain prepared for
+  // contact tests (rotation matrix, reciprocals; each grain is in about a dozen pairs) and
+  // 2 |omega| bound dt, its part of separation_loss.
   std::vector<SqBody> sq_bodies_;
   std::vector<double> sq_spin_reach_;
   bool has_superquadrics_ = false;

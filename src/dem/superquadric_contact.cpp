@@ -56,15 +56,21 @@ ShapePower shape_power(const SqBody& b, const Vec3& x) {
 
 // Solves G(x0 + t dir) = 1 for t >= 0 where G(x0) = g0 < 1, with gradient grad0 and curvature
 // curv = dir.H.dir there (dir a unit vector). The second-order guess starts Newton within
-// ~(overlap / size)^3 of the root, so one correction is usually all it takes. Newton runs on
+// ~(t / size)^2 t of the root, so one correction is usually all it takes. Newton runs on
 // F = G^n, which has the same root: F is convex along the line, so Newton overshoots at most
 // once; a bracket guards it.
+// trust_guess: g0 and grad0 come from the converged midway solve (g0 to second order in its last
+// step), so a guess shorter than kTrustedExit of the grain is the root to within ~1e-5 of itself
+// (paper scene, 10^7 exits: mean 3e-8, worst 1.2e-5) and the check, one shape evaluation, is
+// skipped. With g0 only to first order the guess was off by up to 2e-3 of itself.
+constexpr double kTrustedExit = 3e-3;
 double exit_distance(const SqBody& b, const Vec3& x0, const Vec3& dir, double g0, const Vec3& grad0,
-                     double curv = 0.0) {
+                     double curv = 0.0, bool trust_guess = false) {
   double lo = 0, hi = 4.0 * b.bound + (x0 - b.centre).norm();
   const double slope = grad0.dot(dir), rise = 1.0 - g0;
   double t = 0.0;
   if (slope > 0) t = std::min(2.0 * rise / (slope + std::sqrt(slope * slope + 2.0 * std::max(curv, 0.0) * rise)), hi);
+  if (trust_guess && slope > 0 && curv >= 0 && t < kTrustedExit * b.bound) return t;
   for (int it = 0; it < kLineIterations; ++it) {
     const ShapePower q = shape_power(b, x0 + t * dir);
     const double f = q.f - 1.0;
@@ -216,8 +222,8 @@ SqResult superquadric_pair(const SqBody& A, const SqBody& B, SuperquadricWarmSta
   warm.slack = 0.0;
 
   // The two surface points on the normal line through X.
-  const double ta = exit_distance(A, X, -n, ga.g, ga.grad, n.dot(ga.hess * n));
-  const double tb = exit_distance(B, X, n, gb.g, gb.grad, n.dot(gb.hess * n));
+  const double ta = exit_distance(A, X, -n, ga.g, ga.grad, n.dot(ga.hess * n), true);
+  const double tb = exit_distance(B, X, n, gb.g, gb.grad, n.dot(gb.hess * n), true);
   g.normal = n;
   g.overlap = ta + tb;
   g.point = X + 0.5 * (tb - ta) * n;
@@ -264,7 +270,9 @@ bool solve_midway(const SqBody& A, const SqBody& B, Vec3& X, double& lambda, Gau
       const Vec3 dX = s * xi;
       X += dX;
       lambda = std::max(lambda + dl, 0.5 * lambda);
-      ga.g += ga.grad.dot(dX), gb.g += gb.grad.dot(dX);
+      // The gauges to second order: the exit distances start from them (exit_distance).
+      ga.g += ga.grad.dot(dX) + 0.5 * dX.dot(ga.hess * dX);
+      gb.g += gb.grad.dot(dX) + 0.5 * dX.dot(gb.hess * dX);
       ga.grad += ga.hess * dX, gb.grad += gb.hess * dX;
       return X.allFinite() && ga.grad.squaredNorm() > 0 && gb.grad.squaredNorm() > 0;
     }

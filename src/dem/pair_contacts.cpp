@@ -18,18 +18,12 @@ void World::compute_pair_contacts(double dt_history) {
   const Vec3 gravity = settings_.gravity;
 
   const double dt = settings_.dt;
-  if (has_superquadrics_) {
-    sq_bodies_.resize(n);
-    sq_spin_reach_.resize(n);
-  }
+  if (has_superquadrics_) sq_bodies_.resize(n);
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     s.f[i] = pr.mass[i] * gravity;
     s.torque[i] = Vec3::Zero();
-    if (has_superquadrics_) {
-      sq_bodies_[i] = superquadric_body(particles_, i);
-      sq_spin_reach_[i] = 2.0 * s.omega[i].norm() * pr.bound_radius[i] * dt;
-    }
+    if (has_superquadrics_) sq_bodies_[i] = superquadric_body(particles_, i);
   }
 
   const std::int64_t slabs = static_cast<std::int64_t>(nlist_.slab_start.size()) - 1;
@@ -60,7 +54,7 @@ void World::compute_pair_contacts(double dt_history) {
               if (warm.slack != 0) warm.slack = 0;
               touching = false;
             } else if (warm.slack > 0 &&
-                       (warm.slack -= separation_loss(vi - s.v[j], sq_spin_reach_[i] + sq_spin_reach_[j], dt)) > 0) {
+                       (warm.slack -= separation_loss({xi, vi, wi, ri}, {s.x[j], s.v[j], s.omega[j], pr.bound_radius[j]}, dt)) > 0) {
               touching = false;  // known to be apart: no solve while the margin lasts
             } else {
               const SqResult res = superquadric_pair(sq_bodies_[i], sq_bodies_[j], warm, g);

@@ -18,6 +18,8 @@
 // Grain-wall: planes and end caps use the closed-form support point; the inside of a cylinder
 // iterates the support point towards the farthest point from the axis; triangles test the face
 // (support point), then edges (minimum of G along the segment) and vertices (G at the vertex).
+#include <algorithm>
+
 #include "dem/contact_geometry.hpp"
 #include "dem/math.hpp"
 #include "dem/particles.hpp"
@@ -55,11 +57,30 @@ struct SuperquadricWarmStart {
   bool valid = false;
 };
 
-// Bound on how much the distance between two grains can shrink over dt: every point of a grain
-// moves at most |v| dt + |omega| dt bound relative to the other's centre; spin_reach is the sum of
-// the two grains' 2 |omega| bound dt (twice: the angular velocity changes within the step).
-inline double separation_loss(const Vec3& relative_velocity, double spin_reach, double dt) {
-  return relative_velocity.norm() * dt + spin_reach;
+// One grain's motion over a step: centre, its velocity and angular velocity over the step (the
+// drift's v(n+1/2) and the rotation's omega), bounding radius.
+struct StepMotion {
+  Vec3 centre, v, omega;
+  double bound;
+};
+
+// Bound on how much the distance between grains a and b can have shrunk over a step dt. Seen from
+// a's frame, b's points moved by (v_b - v_a - w_a x d) dt + (w_b - w_a) x r dt (d = c_b - c_a,
+// |r| <= bound_b) plus second-order terms of the finite rotations and of the angular velocity's
+// change within the step (each below |w|^2 dt^2 per unit of lever arm; covered twice over); seen
+// from b's frame likewise. A pair turning together, as the whole fill does while it rolls with its
+// container, so loses only what its relative motion costs. The cruder bound every point of each
+// grain moves at most |v| dt + |w| dt bound relative to the other's centre (with the spin twice,
+// for the angular velocity's change) also holds; the smallest of the three is returned.
+inline double separation_loss(const StepMotion& a, const StepMotion& b, double dt) {
+  const Vec3 d = b.centre - a.centre, dv = b.v - a.v, dw = b.omega - a.omega;
+  const double turn = dw.norm();
+  const double seen_from_a = (dv - a.omega.cross(d)).norm() + turn * b.bound;
+  const double seen_from_b = (dv - b.omega.cross(d)).norm() + turn * a.bound;
+  const double second_order =
+      2.0 * dt * (a.omega.squaredNorm() + b.omega.squaredNorm()) * (d.norm() + a.bound + b.bound);
+  const double each_spinning = dv.norm() + 2.0 * (a.omega.norm() * a.bound + b.omega.norm() * b.bound);
+  return dt * std::min(std::min(seen_from_a, seen_from_b) + second_order, each_spinning);
 }
 
 enum class SqResult { Apart, Touching, Failed };

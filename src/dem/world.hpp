@@ -116,10 +116,8 @@ class World {
   std::vector<SuperquadricWarmStart> pair_warm_;  // aligned with the list; empty without SQs
   // Per grain when there are super-quadrics, refreshed at the start of each pair pass (which
   // compute_forces runs before the wall pass, which uses them too): the grain prepared for
-  // contact tests (rotation matrix, reciprocals; each grain is in about a dozen pairs) and
-  // 2 |omega| bound dt, its part of separation_loss.
+  // contact tests (rotation matrix, reciprocals; each grain is in about a dozen pairs).
   std::vector<SqBody> sq_bodies_;
-  std::vector<double> sq_spin_reach_;
   bool has_superquadrics_ = false;
   std::atomic<std::int64_t> sq_failures_{0};
 

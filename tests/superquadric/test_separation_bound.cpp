@@ -21,6 +21,7 @@ struct Grain {
   Quat q;
   double n;
   SqBody body() const { return SqBody(x, q.toRotationMatrix(), h, n, superquadric_bound_radius(h, n), false); }
+  StepMotion motion() const { return {x, v, w, superquadric_bound_radius(h, n)}; }
 };
 
 // Grains of the paper's distribution: major half axis 0.4-0.8 mm, aspect 0.8-1, blockiness 2.5-5.
@@ -136,13 +137,55 @@ TEST_CASE("the distance bound less the per-step loss stays below the distance of
       a.w = m.spin * random_direction(rng), b.w = m.spin * random_direction(rng);
       double predicted = warm.slack;
       for (int step = 0; step < 400 && predicted > 0; ++step) {
-        const double spin_reach = 2.0 * dt * (a.w.norm() * a.body().bound + b.w.norm() * b.body().bound);
-        predicted -= separation_loss(a.v - b.v, spin_reach, dt);
         a.x += dt * a.v, b.x += dt * b.v;
         rotate(a.q, a.w, dt), rotate(b.q, b.w, dt);
+        predicted -= separation_loss(a.motion(), b.motion(), dt);
         if (predicted > 0 && step % 10 == 0) require_no_contact_within(a, b, predicted, rng);
       }
     }
     REQUIRE(tracked == 6);
   }
+}
+
+TEST_CASE("grains turning together lose distance only by their relative motion", "[superquadric]") {
+  // The fill rolling with its container: both grains orbit an axis 30 mm away at 20 rad/s as one
+  // rigid body (positions and orientations turned exactly, velocities those of the step, as
+  // the integrator's), plus a small relative drift. Each grain alone sweeps 2 |w| bound dt per
+  // step, which would use up a 10 um margin in about a hundred steps.
+  std::mt19937 rng(3);
+  const double dt = 2.26e-6;  // the paper scene's step
+  const Vec3 axis = Vec3::UnitZ(), centre(0.03, 0.0, 0.0);
+  const double rate = 20.0;
+  const Eigen::AngleAxisd turn(rate * dt, axis);
+  int tracked = 0;
+  double worst_kept = 1.0;
+  for (int trial = 0; trial < 60 && tracked < 8; ++trial) {
+    Grain a = random_grain(rng), b = random_grain(rng);
+    a.h.x() *= 1.6;
+    b.x = 0.9 * (a.body().bound + b.body().bound) * random_direction(rng);
+    SuperquadricWarmStart warm;
+    ContactGeometry g;
+    if (superquadric_pair(a.body(), b.body(), warm, g) != SqResult::Apart || warm.slack <= 1e-5) continue;
+    ++tracked;
+    const Vec3 drift = 1e-4 * random_direction(rng);  // 0.1 mm/s of b against a
+    const double start = warm.slack;
+    double predicted = start;
+    for (int step = 0; step < 2000 && predicted > 0; ++step) {
+      for (Grain* grain : {&a, &b}) {
+        const Vec3 before = grain->x;
+        grain->x = centre + turn * (grain->x - centre) + (grain == &b ? Vec3(dt * drift) : Vec3::Zero());
+        grain->v = (grain->x - before) / dt;
+        grain->w = rate * axis;
+        grain->q = (Quat(turn) * grain->q).normalized();
+      }
+      predicted -= separation_loss(a.motion(), b.motion(), dt);
+      if (predicted > 0 && step % 100 == 0) require_no_contact_within(a, b, predicted, rng);
+    }
+    worst_kept = std::min(worst_kept, predicted / start);
+  }
+  INFO("worst fraction of the bound kept after 2000 steps: " << worst_kept);
+  REQUIRE(tracked == 8);
+  // 2000 steps of the drift cost 0.45 um of a bound above 10 um; the spins alone, 2 |w| bound dt
+  // per grain and step, would have cost 0.2 mm.
+  CHECK(worst_kept > 0.9);
 }

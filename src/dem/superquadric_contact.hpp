@@ -77,8 +77,10 @@ inline double separation_loss(const StepMotion& a, const StepMotion& b, double d
   const double turn = dw.norm();
   const double seen_from_a = (dv - a.omega.cross(d)).norm() + turn * b.bound;
   const double seen_from_b = (dv - b.omega.cross(d)).norm() + turn * a.bound;
+  // d is the separation at the step's end; its change over the step, dv dt, turns with w too.
   const double second_order =
-      2.0 * dt * (a.omega.squaredNorm() + b.omega.squaredNorm()) * (d.norm() + a.bound + b.bound);
+      2.0 * dt * ((a.omega.squaredNorm() + b.omega.squaredNorm()) * (d.norm() + a.bound + b.bound) +
+                  (a.omega.norm() + b.omega.norm()) * dv.norm());
   const double each_spinning = dv.norm() + 2.0 * (a.omega.norm() * a.bound + b.omega.norm() * b.bound);
   return dt * std::min(std::min(seen_from_a, seen_from_b) + second_order, each_spinning);
 }

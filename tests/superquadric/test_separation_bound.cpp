@@ -10,35 +10,27 @@
 
 #include "dem/superquadric_contact.hpp"
 #include "dem/superquadric_geometry.hpp"
+#include "paper_grains.hpp"
 
 using namespace drumroll;
 using namespace drumroll::dem;
+using drumroll::test::random_direction;
 
 namespace {
 
 struct Grain {
-  Vec3 x, v = Vec3::Zero(), w = Vec3::Zero(), h;
+  Vec3 x = Vec3::Zero(), v = Vec3::Zero(), w = Vec3::Zero(), h;
   Quat q;
   double n;
   SqBody body() const { return SqBody(x, q.toRotationMatrix(), h, n, superquadric_bound_radius(h, n), false); }
   StepMotion motion() const { return {x, v, w, superquadric_bound_radius(h, n)}; }
 };
 
-// Grains of the paper's distribution: major half axis 0.4-0.8 mm, aspect 0.8-1, blockiness 2.5-5.
 Grain random_grain(std::mt19937& rng) {
-  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const test::PaperGrainShape shape = test::random_paper_shape(rng);
   Grain g;
-  const double a = 0.4e-3 + 0.4e-3 * u(rng);
-  g.h = Vec3(a, a * (0.8 + 0.2 * u(rng)), a * (0.8 + 0.2 * u(rng)));
-  g.n = 2.5 + 2.5 * u(rng);
-  g.q = Quat(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5).normalized();
-  g.x = Vec3::Zero();
+  g.h = shape.half_axes, g.n = shape.n, g.q = shape.q;
   return g;
-}
-
-Vec3 random_direction(std::mt19937& rng) {
-  std::normal_distribution<double> g(0.0, 1.0);
-  return Vec3(g(rng), g(rng), g(rng)).normalized();
 }
 
 bool touching(const Grain& a, const Grain& b) {

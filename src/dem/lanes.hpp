@@ -8,6 +8,8 @@ namespace drumroll::dem {
 
 using Lanes = double __attribute__((vector_size(32)));
 using LaneBits = std::int64_t __attribute__((vector_size(32)));
+// Eight doubles: both grains' three axes of a pair in one vector (AVX-512 holds it in one register).
+using Lanes8 = double __attribute__((vector_size(64)));
 
 inline Lanes lanes(double v) { return Lanes{} + v; }
 

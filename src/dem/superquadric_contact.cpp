@@ -16,21 +16,37 @@ constexpr int kLineIterations = 30;
 double sign(double v) { return v < 0 ? -1.0 : 1.0; }
 
 // Per body axis u = |y_i| / a_i and q = u^(n-1), with F = sum u^n = G^n and its gradient in the
-// body frame. The three powers are one 4-lane log2 and exp2 (fast_pow.hpp).
+// body frame. The three powers are one 4-lane log2 and exp2 (fast_pow.hpp); a pair's six, one
+// 8-lane.
 struct AxisPowers {
   Lanes u, q;
   double f = 0;
   Vec3 grad_body;
 };
-AxisPowers axis_powers(const SqBody& b, const Vec3& y) {
-  AxisPowers a;
+Lanes axis_ratios(const SqBody& b, const Vec3& y) {
   const Vec3& ih = b.inv_half_axes;
-  a.u = Lanes{std::abs(y[0]) * ih[0], std::abs(y[1]) * ih[1], std::abs(y[2]) * ih[2], 0.0};
-  a.q = pow_lanes(a.u, Lanes{} + (b.n - 1.0));
-  const Lanes p = a.q * a.u;
+  return Lanes{std::abs(y[0]) * ih[0], std::abs(y[1]) * ih[1], std::abs(y[2]) * ih[2], 0.0};
+}
+AxisPowers axis_powers_from(const SqBody& b, const Vec3& y, const Lanes& u, const Lanes& q) {
+  AxisPowers a;
+  a.u = u, a.q = q;
+  const Lanes p = q * u;
   a.f = p[0] + p[1] + p[2];
-  for (int i = 0; i < 3; ++i) a.grad_body[i] = b.n * sign(y[i]) * a.q[i] * ih[i];
+  for (int i = 0; i < 3; ++i) a.grad_body[i] = b.n * sign(y[i]) * q[i] * b.inv_half_axes[i];
   return a;
+}
+AxisPowers axis_powers(const SqBody& b, const Vec3& y) {
+  const Lanes u = axis_ratios(b, y);
+  return axis_powers_from(b, y, u, pow_lanes(u, Lanes{} + (b.n - 1.0)));
+}
+// Both grains' at once: six powers in one 8-lane log2 and exp2.
+void axis_powers_pair(const SqBody& A, const Vec3& ya, const SqBody& B, const Vec3& yb, AxisPowers& a, AxisPowers& b) {
+  const Lanes ua = axis_ratios(A, ya), ub = axis_ratios(B, yb);
+  const Lanes8 u = __builtin_shufflevector(ua, ub, 0, 1, 2, 3, 4, 5, 6, 7);
+  const double ea = A.n - 1.0, eb = B.n - 1.0;
+  const Lanes8 q = pow_lanes(u, Lanes8{ea, ea, ea, ea, eb, eb, eb, eb});
+  a = axis_powers_from(A, ya, ua, __builtin_shufflevector(q, q, 0, 1, 2, 3));
+  b = axis_powers_from(B, yb, ub, __builtin_shufflevector(q, q, 4, 5, 6, 7));
 }
 
 // F = G^n and its gradient (world frame): zero on the same surface as G - 1, without the n-th
@@ -90,29 +106,28 @@ double exit_distance(const SqBody& b, const Vec3& x0, const Vec3& dir, double g0
 
 }  // namespace
 
-Gauge gauge(const SqBody& b, const Vec3& x, bool with_hessian) {
+namespace {
+
+Gauge sphere_gauge(const SqBody& b, const Vec3& d, bool with_hessian) {
   Gauge out;
-  const Vec3 d = x - b.centre;
-  if (b.sphere) {
-    const double r = d.norm();
-    if (r == 0.0) return out;
-    const double inv = b.inv_half_axes.x() / r;
-    out.g = r * b.inv_half_axes.x();
-    out.grad = d * inv;
-    if (with_hessian) out.hess = (Mat3::Identity() - d * d.transpose() / (r * r)) * inv;
-    return out;
-  }
-  const Vec3 y = b.rotation.transpose() * d;
-  const double n = b.n;
-  const AxisPowers a = axis_powers(b, y);
-  const double F = a.f;
+  const double r = d.norm();
+  if (r == 0.0) return out;
+  const double inv = b.inv_half_axes.x() / r;
+  out.g = r * b.inv_half_axes.x();
+  out.grad = d * inv;
+  if (with_hessian) out.hess = (Mat3::Identity() - d * d.transpose() / (r * r)) * inv;
+  return out;
+}
+
+// G = F^(1/n), given F's axis powers and G itself, with its gradient and Hessian (world frame).
+Gauge gauge_from_powers(const SqBody& b, const AxisPowers& a, double g, bool with_hessian) {
+  Gauge out;
+  const double F = a.f, n = b.n;
   const Vec3& dF = a.grad_body;
   const Lanes &u = a.u, &q = a.q;
-  if (F <= 0) return out;
-  out.g = std::exp(std::log(F) * b.inv_n);
-  const double k = out.g * b.inv_n / F;
-  const Vec3 grad_body = k * dF;
-  out.grad = b.rotation * grad_body;
+  out.g = g;
+  const double k = g * b.inv_n / F;
+  out.grad = b.rotation * (k * dF);
   if (with_hessian) {
     Mat3 H = (b.inv_n - 1.0) / F * (dF * dF.transpose());
     for (int i = 0; i < 3; ++i) {
@@ -124,21 +139,43 @@ Gauge gauge(const SqBody& b, const Vec3& x, bool with_hessian) {
   return out;
 }
 
+}  // namespace
+
+Gauge gauge(const SqBody& b, const Vec3& x, bool with_hessian) {
+  const Vec3 d = x - b.centre;
+  if (b.sphere) return sphere_gauge(b, d, with_hessian);
+  const AxisPowers a = axis_powers(b, b.rotation.transpose() * d);
+  if (a.f <= 0) return Gauge{};
+  const Lanes root = pow_lanes(Lanes{a.f, 1.0, 1.0, 1.0}, Lanes{b.inv_n, 1.0, 1.0, 1.0});
+  return gauge_from_powers(b, a, root[0], with_hessian);
+}
+
+void gauge_pair(const SqBody& A, const SqBody& B, const Vec3& x, bool with_hessian, Gauge& ga, Gauge& gb) {
+  if (A.sphere || B.sphere) {
+    ga = gauge(A, x, with_hessian), gb = gauge(B, x, with_hessian);
+    return;
+  }
+  AxisPowers a, b;
+  axis_powers_pair(A, A.rotation.transpose() * (x - A.centre), B, B.rotation.transpose() * (x - B.centre), a, b);
+  const Lanes root = pow_lanes(Lanes{std::max(a.f, 1e-300), std::max(b.f, 1e-300), 1.0, 1.0},
+                               Lanes{A.inv_n, B.inv_n, 1.0, 1.0});
+  ga = a.f > 0 ? gauge_from_powers(A, a, root[0], with_hessian) : Gauge{};
+  gb = b.f > 0 ? gauge_from_powers(B, b, root[1], with_hessian) : Gauge{};
+}
+
 Vec3 superquadric_support(const Vec3& a, double n, const Vec3& d) {
   if (n == 2.0 && a.x() == a.y() && a.y() == a.z()) return a.x() * d.normalized();
   Vec3 t = a.cwiseProduct(d).cwiseAbs();
   const double m = t.maxCoeff();
   if (m == 0) return Vec3::Zero();
   t /= m;
-  const double e = 1.0 / (n - 1.0);
-  Vec3 w;
-  double sum = 0;
-  for (int i = 0; i < 3; ++i) {
-    w[i] = t[i] > 0 ? std::exp(e * std::log(t[i])) : 0.0;  // t^(1/(n-1))
-    sum += w[i] * t[i];                                     // t^(n/(n-1))
-  }
-  const double k = std::exp(-std::log(sum) / n);
-  return Vec3(sign(d.x()) * a.x() * w.x() * k, sign(d.y()) * a.y() * w.y() * k, sign(d.z()) * a.z() * w.z() * k);
+  // w_i = t_i^(1/(n-1)) and k = (sum w_i t_i)^(-1/n): two 4-lane powers, not four scalar log/exp.
+  const Lanes tl{t[0], t[1], t[2], 0.0};
+  const Lanes w = pow_lanes(tl, Lanes{} + 1.0 / (n - 1.0));
+  const Lanes wt = w * tl;
+  const double sum = wt[0] + wt[1] + wt[2];  // >= 1: the largest t_i is 1
+  const double k = pow_lanes(Lanes{} + sum, Lanes{} + (-1.0 / n))[0];
+  return Vec3(sign(d.x()) * a.x() * w[0] * k, sign(d.y()) * a.y() * w[1] * k, sign(d.z()) * a.z() * w[2] * k);
 }
 
 bool obb_overlap(const SqBody& A, const SqBody& B) {
@@ -195,7 +232,8 @@ SqResult superquadric_pair(const SqBody& A, const SqBody& B, SuperquadricWarmSta
   }
   if (!converged) {  // cold start on the line of centres, split in the ratio of the bounding radii
     X = A.centre + d * (A.bound / reach);
-    const Gauge a0 = gauge(A, X, false), b0 = gauge(B, X, false);
+    Gauge a0, b0;
+    gauge_pair(A, B, X, false, a0, b0);
     lambda = b0.grad.norm() > 0 ? a0.grad.norm() / b0.grad.norm() : 1.0;
     converged = solve_midway(A, B, X, lambda, ga, gb, 1e-6);  // cold: to ~1e-12 of the grain size
   }
@@ -239,7 +277,7 @@ bool solve_midway(const SqBody& A, const SqBody& B, Vec3& X, double& lambda, Gau
   auto merit = [&](const Gauge& a, const Gauge& b, double lam) {
     return (s * (a.grad + lam * b.grad)).squaredNorm() + square(a.g - b.g);
   };
-  ga = gauge(A, X, true), gb = gauge(B, X, true);
+  gauge_pair(A, B, X, true, ga, gb);
   double m = merit(ga, gb, lambda);
   for (int it = 0; it < kNewtonIterations; ++it) {
     const Vec3 gA = s * ga.grad, gB = s * gb.grad;
@@ -281,7 +319,8 @@ bool solve_midway(const SqBody& A, const SqBody& B, Vec3& X, double& lambda, Gau
     for (int bt = 0; bt < 12; ++bt) {
       const double nl = std::max(lambda + scale * dl, 0.5 * lambda);
       const Vec3 nx = X + scale * s * xi;
-      Gauge na = gauge(A, nx, true), nb = gauge(B, nx, true);
+      Gauge na, nb;
+      gauge_pair(A, B, nx, true, na, nb);
       const double nm = merit(na, nb, nl);
       if (nm <= m) {
         X = nx, lambda = nl, ga = na, gb = nb, m = nm;

@@ -94,6 +94,8 @@ struct Gauge {
   Mat3 hess = Mat3::Zero();
 };
 Gauge gauge(const SqBody& b, const Vec3& x, bool with_hessian);
+// Both grains' gauges at one point, as gauge() gives them (the n-th roots taken together).
+void gauge_pair(const SqBody& a, const SqBody& b, const Vec3& x, bool with_hessian, Gauge& ga, Gauge& gb);
 
 // Support point in the body frame: the surface point farthest along body direction d.
 Vec3 superquadric_support(const Vec3& half_axes, double n, const Vec3& d);

@@ -54,6 +54,10 @@ struct SuperquadricWarmStart {
   // A lower bound on the distance between the two grains [m]. It shrinks with the grains'
   // motion; while positive no solve is needed.
   double slack = 0.0;
+  // The last solve's separating direction (common normal, from the other grain into this one) in
+  // the lower-index grain's body frame, kept while the pair is apart; zero otherwise. Any
+  // direction tests separation exactly (support points), so single precision is enough.
+  Eigen::Vector3f plane_body = Eigen::Vector3f::Zero();
   bool valid = false;
 };
 
@@ -99,6 +103,11 @@ void gauge_pair(const SqBody& a, const SqBody& b, const Vec3& x, bool with_hessi
 
 // Support point in the body frame: the surface point farthest along body direction d.
 Vec3 superquadric_support(const Vec3& half_axes, double n, const Vec3& d);
+
+// How far apart the planes normal to `normal` (unit, world, pointing from b towards a) that
+// touch a from below and b from above are: a lower bound on the grains' distance if positive,
+// exact up to round-off for any direction (no iteration: two support points).
+double plane_gap(const SqBody& a, const SqBody& b, const Vec3& normal);
 
 // A against B; on Touching, g.normal points from B into A.
 SqResult superquadric_pair(const SqBody& a, const SqBody& b, SuperquadricWarmStart& warm, ContactGeometry& g);

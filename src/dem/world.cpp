@@ -197,6 +197,9 @@ void World::rebuild_contacts() {
           const Vec3 X = x[j] + q[j] * w.midway_body;
           w.midway_body = q[i].conjugate() * (X - x[i]);
           w.lambda = 1.0 / w.lambda;
+          // The separating direction, likewise, and reversed: it points into the lower-index grain.
+          const Vec3 plane = -(q[j] * w.plane_body.cast<double>());
+          w.plane_body = (q[i].conjugate() * plane).cast<float>();
         }
         pair_warm_[k] = w;
       }

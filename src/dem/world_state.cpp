@@ -87,6 +87,10 @@ void World::save_state(restart::StateArchive& a) const {
   // "pair_warm_distance": the slack is a distance [m]; "pair_warm" (older checkpoints) held it in
   // gauge units.
   a.put(kC + "pair_warm_distance", warm);
+  std::vector<double> plane(3 * pair_warm_.size());
+  for (std::size_t k = 0; k < pair_warm_.size(); ++k)
+    for (int c = 0; c < 3; ++c) plane[3 * k + c] = pair_warm_[k].plane_body[c];
+  a.put(kC + "pair_warm_plane", plane);
   a.put_int_array(kC + "wall_start", wall_list_.start);
   std::vector<std::int64_t> cand(2 * wall_list_.candidate.size());
   for (std::size_t k = 0; k < wall_list_.candidate.size(); ++k)
@@ -139,7 +143,17 @@ void World::restore_state(const restart::StateArchive& a) {
   pair_warm_.assign(warm.size() / 6, SuperquadricWarmStart{});
   for (std::size_t k = 0; k < pair_warm_.size(); ++k) {
     const double* v = warm.data() + 6 * k;
-    pair_warm_[k] = {Vec3(v[0], v[1], v[2]), v[3], slack_is_distance ? v[4] : 0.0, v[5] != 0.0};
+    pair_warm_[k].midway_body = Vec3(v[0], v[1], v[2]);
+    pair_warm_[k].lambda = v[3];
+    pair_warm_[k].slack = slack_is_distance ? v[4] : 0.0;
+    pair_warm_[k].valid = v[5] != 0.0;
+  }
+  // Checkpoints from before the kept separating planes have none: each pair finds its own again.
+  if (a.reals.count(kC + "pair_warm_plane")) {
+    const auto& plane = a.real_array(kC + "pair_warm_plane");
+    if (plane.size() != 3 * pair_warm_.size()) throw restart::CheckpointError("checkpoint pair planes do not match the pairs");
+    for (std::size_t k = 0; k < pair_warm_.size(); ++k)
+      pair_warm_[k].plane_body = Vec3(plane[3 * k], plane[3 * k + 1], plane[3 * k + 2]).cast<float>();
   }
   wall_list_ = WallContactList{};
   wall_list_.start = a.int_array_as<std::int32_t>(kC + "wall_start");

@@ -181,3 +181,44 @@ TEST_CASE("grains turning together lose distance only by their relative motion",
   // per grain and step, would have cost 0.2 mm.
   CHECK(worst_kept > 0.9);
 }
+
+TEST_CASE("any direction's plane gap bounds the distance from below; the kept plane settles the next steps", "[superquadric]") {
+  // plane_gap is exact for every direction (two support points), so a kept plane can never hide
+  // a contact, whatever has happened to the grains since it was found.
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int apart = 0, settled = 0, touching_later = 0;
+  for (int trial = 0; trial < 600; ++trial) {
+    const Grain a = random_grain(rng);
+    Grain b = random_grain(rng);
+    const double ra = a.body().bound, rb = b.body().bound;
+    b.x = (0.55 + 0.45 * u(rng)) * (ra + rb) * random_direction(rng);
+    // Random directions: positive gaps are distances no translation of B undercuts.
+    const double gap = plane_gap(a.body(), b.body(), random_direction(rng));
+    if (gap > 0) require_no_contact_within(a, b, gap, rng);
+    SuperquadricWarmStart warm;
+    ContactGeometry g;
+    if (superquadric_pair(a.body(), b.body(), warm, g) != SqResult::Apart || !warm.valid) continue;
+    ++apart;
+    REQUIRE_FALSE(warm.plane_body.isZero());
+    // One step's move: the kept plane answers (the midway point is not moved by a solve).
+    const Vec3 midway = warm.midway_body;
+    b.x += 1e-3 * rb * random_direction(rng);
+    b.q = (Quat(Eigen::AngleAxisd(1e-3, random_direction(rng))) * b.q).normalized();
+    const SqResult next = superquadric_pair(a.body(), b.body(), warm, g);
+    if (next == SqResult::Apart) require_no_contact_within(a, b, warm.slack, rng);
+    REQUIRE(next == (touching(a, b) ? SqResult::Touching : SqResult::Apart));
+    settled += next == SqResult::Apart && warm.midway_body == midway;
+    // Pushed into contact, the pair is found touching despite its kept plane.
+    b.x += 1.05 * approach_to_contact(a, b) * (a.x - b.x).normalized();
+    if (touching(a, b)) {
+      ++touching_later;
+      REQUIRE(superquadric_pair(a.body(), b.body(), warm, g) == SqResult::Touching);
+      REQUIRE(warm.plane_body.isZero());
+    }
+  }
+  INFO("apart " << apart << ", settled by the kept plane " << settled << ", pushed into contact " << touching_later);
+  REQUIRE(apart > 100);
+  REQUIRE(touching_later > 100);
+  CHECK(settled > 0.8 * apart);
+}

@@ -272,7 +272,10 @@ SqResult superquadric_pair(const SqBody& A, const SqBody& B, SuperquadricWarmSta
     }
   }
 
-  if (!obb_overlap(A, B)) return SqResult::Apart;
+  // The boxes only filter out pairs not worth a solve; a pair that touched last step (warm, no
+  // plane kept) is worth one.
+  const bool touched = warm.valid && warm.plane_body.isZero();
+  if (!touched && !obb_overlap(A, B)) return SqResult::Apart;
 
   Vec3 X;
   double lambda = 1.0;

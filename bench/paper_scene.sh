@@ -6,6 +6,7 @@
 # phase, and what 0.9 s of simulated motion would take at this rate (an upper bound: the run gets
 # ~2x faster once the fill centrifuges, see validation/README.md).
 #   BIN=path/to/drumroll bash bench/paper_scene.sh   # time another build
+#   THREADS=2 STEPS=600 bash bench/paper_scene.sh     # one thread count, fewer steps
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=${BIN:-./build/drumroll}
@@ -17,7 +18,7 @@ mkdir -p $out
 dt=$($bin run scenarios/ramp_release.toml --out $out/probe --set simulation.t_end=1e-12 --quiet \
        --set particles.from="\"$bed\"" >/dev/null && /usr/bin/python3 -c "import json; print(json.load(open('$out/probe/summary.json'))['dt'])")
 t_end=$(python3 -c "print($steps * $dt)")
-for threads in 1 2; do
+for threads in ${THREADS:-1 2}; do
   OMP_WAIT_POLICY=PASSIVE $bin run scenarios/ramp_release.toml --threads $threads --quiet --out $out/threads_$threads \
     --set particles.from="\"$bed\"" --set simulation.t_end=$t_end --set stop.end_run=false >/dev/null
   /usr/bin/python3 - $out/threads_$threads/summary.json $threads <<'PY'

@@ -21,7 +21,7 @@ inline V log2_lanes(V x) {
   Bits exponent = ((bits >> 52) & 0x7ff) - 1023;
   const Bits mantissa_bits = (bits & 0x000fffffffffffffLL) | 0x3ff0000000000000LL;
   V m = __builtin_bit_cast(V, mantissa_bits);  // in [1, 2)
-  const Bits high = m > kSqrt2;                    // -1 where true
+  const Bits high = m > kSqrt2;                // -1 where true
   m = high ? m * 0.5 : m;
   exponent -= high;
   // ln m = 2 atanh(s), s = (m - 1) / (m + 1), |s| <= 0.1716: the series' 12th term is < 1e-18.
@@ -60,7 +60,8 @@ inline V exp2_lanes(V t) {
   return underflow ? V{} : result;
 }
 
-// x^p for x >= 0, p > 0 (per lane); lanes with x below 1e-300 give 0.
+// x^p for x >= 0 (per lane); lanes with x below 1e-300 give 0, which is right for p > 0. A
+// negative p is fine where x^p stays in exp2's range (the support point's sum^(-1/n), sum >= 1).
 template <class V>
 inline V pow_lanes(V x, V p) {
   const auto tiny = x < 1e-300;

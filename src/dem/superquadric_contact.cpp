@@ -260,9 +260,10 @@ SqResult superquadric_pair(const SqBody& A, const SqBody& B, SuperquadricWarmSta
   // A pair found apart keeps its separating direction; while the planes normal to it still
   // part the grains, that is the answer, at the cost of two support points instead of the box
   // test and a solve. (In the paper scene a third of the solves in the packed bed, three quarters
-  // while it centrifuges, only found the pair apart; the kept plane settles 96 % of those.) The
-  // margin covers the round-off of the support
-  // points and of the centres' coordinates (~1e-16 of the container's size, ~1e-13 of a grain).
+  // while it centrifuges, only found the pair apart; the kept plane settles 96 % of those.) Any
+  // direction gives a true bound, so a plane carried wrongly costs speed, never a contact. The
+  // margin covers the round-off of the support points and of the centres' coordinates (~1e-16 of
+  // the container's size, ~1e-13 of a grain).
   if (warm.valid && !warm.plane_body.isZero()) {
     const Vec3 n = (A.rotation * warm.plane_body.cast<double>()).normalized();
     const double gap = plane_gap(A, B, n) - 1e-10 * std::min(A.bound, B.bound);

@@ -54,9 +54,10 @@ struct SuperquadricWarmStart {
   // A lower bound on the distance between the two grains [m]. It shrinks with the grains'
   // motion; while positive no solve is needed.
   double slack = 0.0;
-  // The last solve's separating direction (common normal, from the other grain into this one) in
-  // the lower-index grain's body frame, kept while the pair is apart; zero otherwise. Any
-  // direction tests separation exactly (support points), so single precision is enough.
+  // The last solve's separating direction (common normal, from the higher-index grain into the
+  // lower-index one) in the lower-index grain's body frame, kept while the pair is apart; zero
+  // otherwise. Any direction tests separation exactly (support points), so single precision is
+  // enough.
   Eigen::Vector3f plane_body = Eigen::Vector3f::Zero();
   bool valid = false;
 };

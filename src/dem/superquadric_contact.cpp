@@ -15,6 +15,19 @@ constexpr int kLineIterations = 30;
 
 double sign(double v) { return v < 0 ? -1.0 : 1.0; }
 
+// x^p for one value and for two at once, on the lane kernels: the same arithmetic as the grains'
+// axis powers, so a pair's results equal each grain's alone.
+double lane_pow(double x, double p) { return pow_lanes(Lanes{x, 1.0, 1.0, 1.0}, Lanes{p, 1.0, 1.0, 1.0})[0]; }
+void lane_pow_pair(double xa, double pa, double xb, double pb, double& ra, double& rb) {
+  const Lanes r = pow_lanes(Lanes{xa, xb, 1.0, 1.0}, Lanes{pa, pb, 1.0, 1.0});
+  ra = r[0], rb = r[1];
+}
+// Two grains' three-lane powers in one 8-lane call (independent chains one vector carries).
+void lane_pow_pair(const Lanes& xa, double pa, const Lanes& xb, double pb, Lanes& ra, Lanes& rb) {
+  const Lanes8 r = pow_lanes(__builtin_shufflevector(xa, xb, 0, 1, 2, 3, 4, 5, 6, 7), Lanes8{pa, pa, pa, pa, pb, pb, pb, pb});
+  ra = __builtin_shufflevector(r, r, 0, 1, 2, 3), rb = __builtin_shufflevector(r, r, 4, 5, 6, 7);
+}
+
 // Per body axis u = |y_i| / a_i and q = u^(n-1), with F = sum u^n = G^n and its gradient in the
 // body frame. The three powers are one 4-lane log2 and exp2 (fast_pow.hpp); a pair's six, one
 // 8-lane.
@@ -42,11 +55,10 @@ AxisPowers axis_powers(const SqBody& b, const Vec3& y) {
 // Both grains' at once: six powers in one 8-lane log2 and exp2.
 void axis_powers_pair(const SqBody& A, const Vec3& ya, const SqBody& B, const Vec3& yb, AxisPowers& a, AxisPowers& b) {
   const Lanes ua = axis_ratios(A, ya), ub = axis_ratios(B, yb);
-  const Lanes8 u = __builtin_shufflevector(ua, ub, 0, 1, 2, 3, 4, 5, 6, 7);
-  const double ea = A.n - 1.0, eb = B.n - 1.0;
-  const Lanes8 q = pow_lanes(u, Lanes8{ea, ea, ea, ea, eb, eb, eb, eb});
-  a = axis_powers_from(A, ya, ua, __builtin_shufflevector(q, q, 0, 1, 2, 3));
-  b = axis_powers_from(B, yb, ub, __builtin_shufflevector(q, q, 4, 5, 6, 7));
+  Lanes qa, qb;
+  lane_pow_pair(ua, A.n - 1.0, ub, B.n - 1.0, qa, qb);
+  a = axis_powers_from(A, ya, ua, qa);
+  b = axis_powers_from(B, yb, ub, qb);
 }
 
 // F = G^n and its gradient (world frame): zero on the same surface as G - 1, without the n-th
@@ -146,8 +158,7 @@ Gauge gauge(const SqBody& b, const Vec3& x, bool with_hessian) {
   if (b.sphere) return sphere_gauge(b, d, with_hessian);
   const AxisPowers a = axis_powers(b, b.rotation.transpose() * d);
   if (a.f <= 0) return Gauge{};
-  const Lanes root = pow_lanes(Lanes{a.f, 1.0, 1.0, 1.0}, Lanes{b.inv_n, 1.0, 1.0, 1.0});
-  return gauge_from_powers(b, a, root[0], with_hessian);
+  return gauge_from_powers(b, a, lane_pow(a.f, b.inv_n), with_hessian);
 }
 
 void gauge_pair(const SqBody& A, const SqBody& B, const Vec3& x, bool with_hessian, Gauge& ga, Gauge& gb) {
@@ -157,10 +168,10 @@ void gauge_pair(const SqBody& A, const SqBody& B, const Vec3& x, bool with_hessi
   }
   AxisPowers a, b;
   axis_powers_pair(A, A.rotation.transpose() * (x - A.centre), B, B.rotation.transpose() * (x - B.centre), a, b);
-  const Lanes root = pow_lanes(Lanes{std::max(a.f, 1e-300), std::max(b.f, 1e-300), 1.0, 1.0},
-                               Lanes{A.inv_n, B.inv_n, 1.0, 1.0});
-  ga = a.f > 0 ? gauge_from_powers(A, a, root[0], with_hessian) : Gauge{};
-  gb = b.f > 0 ? gauge_from_powers(B, b, root[1], with_hessian) : Gauge{};
+  double root_a, root_b;
+  lane_pow_pair(std::max(a.f, 1e-300), A.inv_n, std::max(b.f, 1e-300), B.inv_n, root_a, root_b);
+  ga = a.f > 0 ? gauge_from_powers(A, a, root_a, with_hessian) : Gauge{};
+  gb = b.f > 0 ? gauge_from_powers(B, b, root_b, with_hessian) : Gauge{};
 }
 
 namespace {
@@ -196,8 +207,7 @@ Vec3 superquadric_support(const Vec3& a, double n, const Vec3& d) {
   if (!support_ratios(a, d, t)) return Vec3::Zero();
   // Two 4-lane powers, not four scalar log/exp.
   const Lanes w = pow_lanes(t, Lanes{} + 1.0 / (n - 1.0));
-  const double k = pow_lanes(Lanes{weighted_sum(w, t), 1.0, 1.0, 1.0}, Lanes{-1.0 / n, 1.0, 1.0, 1.0})[0];
-  return support_from(a, d, w, k);
+  return support_from(a, d, w, lane_pow(weighted_sum(w, t), -1.0 / n));
 }
 
 double plane_gap(const SqBody& A, const SqBody& B, const Vec3& normal) {
@@ -208,14 +218,12 @@ double plane_gap(const SqBody& A, const SqBody& B, const Vec3& normal) {
       !support_ratios(B.half_axes, db, tb)) {
     sa = superquadric_support(A.half_axes, A.n, da), sb = superquadric_support(B.half_axes, B.n, db);
   } else {
-    // Both support points at once: six powers in one 8-lane call, both k in one more. Lane by
-    // lane the arithmetic of superquadric_support.
-    const double ea = 1.0 / (A.n - 1.0), eb = 1.0 / (B.n - 1.0);
-    const Lanes8 w = pow_lanes(__builtin_shufflevector(ta, tb, 0, 1, 2, 3, 4, 5, 6, 7), Lanes8{ea, ea, ea, ea, eb, eb, eb, eb});
-    const Lanes wa = __builtin_shufflevector(w, w, 0, 1, 2, 3), wb = __builtin_shufflevector(w, w, 4, 5, 6, 7);
-    const Lanes k = pow_lanes(Lanes{weighted_sum(wa, ta), weighted_sum(wb, tb), 1.0, 1.0},
-                              Lanes{-1.0 / A.n, -1.0 / B.n, 1.0, 1.0});
-    sa = support_from(A.half_axes, da, wa, k[0]), sb = support_from(B.half_axes, db, wb, k[1]);
+    // Both support points at once, lane by lane the arithmetic of superquadric_support.
+    Lanes wa, wb;
+    lane_pow_pair(ta, 1.0 / (A.n - 1.0), tb, 1.0 / (B.n - 1.0), wa, wb);
+    double ka, kb;
+    lane_pow_pair(weighted_sum(wa, ta), -1.0 / A.n, weighted_sum(wb, tb), -1.0 / B.n, ka, kb);
+    sa = support_from(A.half_axes, da, wa, ka), sb = support_from(B.half_axes, db, wb, kb);
   }
   // A reaches down to c_A.n - sa.da along the normal, B up to c_B.n + sb.db.
   return (A.centre - B.centre).dot(normal) - sa.dot(da) - sb.dot(db);

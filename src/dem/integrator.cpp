@@ -90,10 +90,15 @@ double kick_drift(Particles& p, double dt) {
       // only, so the cheaper first-order update q += dt/2 (0, omega) q, renormalised, is enough.
       const Vec3 w = h * s.omega[i];
       const Quat& q0 = s.q[i];
-      Quat dq;
-      dq.w() = -w.dot(q0.vec());
-      dq.vec() = q0.w() * w + w.cross(q0.vec());
-      s.q[i] = Quat(q0.w() + dq.w(), q0.x() + dq.x(), q0.y() + dq.y(), q0.z() + dq.z()).normalized();
+      const Eigen::Vector4d q1 = q0.coeffs() + Eigen::Vector4d(q0.w() * w.x() + w.y() * q0.z() - w.z() * q0.y(),
+                                                               q0.w() * w.y() + w.z() * q0.x() - w.x() * q0.z(),
+                                                               q0.w() * w.z() + w.x() * q0.y() - w.y() * q0.x(),
+                                                               -w.dot(q0.vec()));
+      // |q1|^2 = 1 + e with e ~ |h omega|^2, tiny: 1/sqrt(1 + e) by its series, exact to round-off
+      // below 1e-5 and far cheaper than a square root and a division.
+      const double e = q1.squaredNorm() - 1.0;
+      const double scale = std::abs(e) < 1e-5 ? 1.0 - e * (0.5 - 0.375 * e) : 1.0 / std::sqrt(1.0 + e);
+      s.q[i].coeffs() = scale * q1;
       s.omega_end[i] = s.omega[i] + h * pr.inv_inertia[i].x() * s.torque[i];
     }
     const int members = anisotropic_members(p, block);

@@ -33,6 +33,10 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
     while (current < slab) slab_start.push_back(i), ++current;
   }
   slab_start.push_back(n);
+  // Sorted by this grid's cells (as World keeps them), every grain of a lower-numbered cell has
+  // a lower index: those cells hold no partner j > i and are not visited.
+  bool cell_ordered = true;
+  for (std::int32_t s = 0; s < n && cell_ordered; ++s) cell_ordered = csorted[s] == s;
   std::vector<std::vector<std::int32_t>> local;
   std::vector<std::int32_t> block_begin;
 #pragma omp parallel
@@ -52,11 +56,13 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
       // Cells within reach of i: the pair cutoff is ri + rj + skin <= ri + rmax + skin.
       const int reach = static_cast<int>(std::ceil((ri + rmax + skin) / h));
       const Eigen::Vector3i c = grid_.coords_of(xi);
+      const int own_cell = grid_.index(c.x(), c.y(), c.z());
       const std::size_t first = out.size();
       for (int cz = std::max(0, c.z() - reach); cz <= std::min(dims.z() - 1, c.z() + reach); ++cz)
         for (int cy = std::max(0, c.y() - reach); cy <= std::min(dims.y() - 1, c.y() + reach); ++cy)
           for (int cx = std::max(0, c.x() - reach); cx <= std::min(dims.x() - 1, c.x() + reach); ++cx) {
             const int cell = grid_.index(cx, cy, cz);
+            if (cell_ordered && cell < own_cell) continue;
             for (std::int32_t s = cstart[cell]; s < cstart[cell + 1]; ++s) {
               const std::int32_t j = csorted[s];
               if (j <= i) continue;

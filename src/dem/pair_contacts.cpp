@@ -1,7 +1,9 @@
 // Particle-particle contacts. Each entry (i, j > i) of the neighbour list is evaluated once and
-// its force, torques and losses are added to both grains directly. Slabs of one parity run in
-// parallel (see neighbor_list.hpp): no grain is written by two threads at once, and every
-// grain's contributions arrive in the same order whatever the thread count.
+// its force, torques and losses are added to both grains directly. Runs of slabs that share no
+// grain go in parallel (see neighbor_list.hpp): no grain is written by two threads at once, and
+// every grain's contributions arrive in the same order whatever the thread count.
+#include <algorithm>
+
 #include "dem/contact_force.hpp"
 #include "dem/sphere_geometry.hpp"
 #include "dem/superquadric_contact.hpp"
@@ -18,6 +20,9 @@ void World::compute_pair_contacts(double dt_history) {
   const Vec3 gravity = settings_.gravity;
 
   const double dt = settings_.dt;
+  const bool only_spheres = !has_superquadrics_;
+  PairActivity* const active = pair_active_.data();
+  ContactHistory* const history = pair_history_.data();
   if (has_superquadrics_) sq_bodies_.resize(n);
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
@@ -26,12 +31,26 @@ void World::compute_pair_contacts(double dt_history) {
     if (has_superquadrics_) sq_bodies_[i] = superquadric_body(particles_, i);
   }
 
+  // Slabs go in runs of consecutive slabs. First every run but its last slab, the runs in
+  // parallel and each swept in order by one thread, so the next slab's grains, loaded as
+  // partners, are still in cache when their own turn comes; then the runs' last slabs (each
+  // writes into the next run's first slab, and no two of them meet), in parallel. (Two slabs
+  // of one phase are never adjacent: runs are at least two slabs long.) The runs
+  // depend on the slab count only: every grain's contributions arrive in the same order
+  // whatever the thread count.
   const std::int64_t slabs = static_cast<std::int64_t>(nlist_.slab_start.size()) - 1;
+  const std::int64_t run = std::clamp<std::int64_t>(slabs / 16, 2, 8);
+  const std::int64_t runs = (slabs + run - 1) / run;
   std::int64_t failures = 0;
-  for (int parity = 0; parity < 2; ++parity) {
+  for (int phase = 0; phase < 2; ++phase) {
 #pragma omp parallel for schedule(dynamic, 1) reduction(+ : failures)
-    for (std::int64_t slab = parity; slab < slabs; slab += 2) {
-      for (std::int64_t i = nlist_.slab_start[slab]; i < nlist_.slab_start[slab + 1]; ++i) {
+    for (std::int64_t r = 0; r < runs; ++r) {
+      // The final run has no next run to write into: all of it goes in the first phase.
+      const bool final_run = r == runs - 1;
+      const std::int64_t last = std::min(slabs, (r + 1) * run) - 1;
+      const std::int64_t first_slab = phase == 0 ? r * run : (final_run ? last + 1 : last);
+      const std::int64_t end_slab = (phase == 0 && !final_run) ? last : last + 1;
+      for (std::int64_t i = nlist_.slab_start[first_slab]; i < nlist_.slab_start[end_slab]; ++i) {
         const bool sphere_i = pr.shape[i] == ShapeKind::Sphere;
         const Vec3 xi = s.x[i], vi = s.v[i], wi = s.omega[i];
         const Vec3 vi_end = s.v_end[i], wi_end = s.omega_end[i];
@@ -40,10 +59,9 @@ void World::compute_pair_contacts(double dt_history) {
         double en = 0, et = 0, es = 0;
         for (std::int32_t k = nlist_.start[i]; k < nlist_.start[i + 1]; ++k) {
           const std::int32_t j = nlist_.partner[k];
-          ContactHistory& hist = pair_history_[k];
           ContactGeometry g;
           bool touching;
-          if (sphere_i && pr.shape[j] == ShapeKind::Sphere) {
+          if (only_spheres || (sphere_i && pr.shape[j] == ShapeKind::Sphere)) {
             touching = sphere_sphere(xi, ri, s.x[j], pr.bound_radius[j], g);
           } else {
             SuperquadricWarmStart& warm = pair_warm_[k];
@@ -62,16 +80,19 @@ void World::compute_pair_contacts(double dt_history) {
               touching = res == SqResult::Touching;
             }
           }
+          ContactHistory& hist = history[k];
           if (!touching) {
-            if (hist.overlap > 0 || hist.xi.squaredNorm() > 0) {
+            if (active[k] == PairActivity::Active) {
               // A contact that has just opened releases its tangential spring: that energy is lost.
               const double released = 0.5 * tangential_elastic_energy(law, hist.xi);
               es += released;
               diss[kSlidingPP][j] += released;
               hist = ContactHistory{};
+              active[k] = PairActivity::Apart;
             }
             continue;
           }
+          active[k] = PairActivity::Active;
           const Vec3 arm_i = g.point - xi, arm_j = g.point - s.x[j];
           const Vec3 v_half = vi + wi.cross(arm_i) - s.v[j] - s.omega[j].cross(arm_j);
           const Vec3 v_end = vi_end + wi_end.cross(arm_i) - s.v_end[j] - s.omega_end[j].cross(arm_j);

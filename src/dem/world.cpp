@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
+#include <utility>
 
 #include "dem/contact_force.hpp"
 #include "dem/integrator.hpp"
@@ -172,7 +173,7 @@ void World::rebuild_contacts() {
   if (n > 1) sort_particles_spatially(old_of_new);
 
   // Pair list, carrying each live contact's history over to its new entry.
-  const NeighborList old = nlist_;
+  const NeighborList old = std::move(nlist_);  // build() below refills every member
   const std::vector<ContactHistory> old_history = std::move(pair_history_);
   const std::vector<SuperquadricWarmStart> old_warm = std::move(pair_warm_);
   nlist_.build(particles_.state.x, particles_.props.bound_radius, settings_.skin);
@@ -205,9 +206,17 @@ void World::rebuild_contacts() {
       }
     }
   }
+  mark_active_pairs();
   build_wall_candidates(old_of_new);
   pair_margin_ = wall_margin_ = settings_.skin;
   pair_growth_ = wall_growth_ = 0;
+}
+
+void World::mark_active_pairs() {
+  pair_active_.resize(pair_history_.size());
+  for (std::size_t k = 0; k < pair_history_.size(); ++k)
+    pair_active_[k] = (pair_history_[k].overlap > 0 || pair_history_[k].xi.squaredNorm() > 0) ? PairActivity::Active
+                                                                                               : PairActivity::Apart;
 }
 
 EnergyTotals World::energy() const {

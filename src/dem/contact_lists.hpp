@@ -26,6 +26,9 @@ struct WallContactList {
   std::vector<std::int32_t> start;         // N + 1
   std::vector<WallCandidate> candidate;
   std::vector<ContactHistory> history;
+  // Per candidate, a super-quadric's contact with a cylinder side: the outward radial direction
+  // of last step's contact (world frame), zero if none; it warm-starts this step's support.
+  std::vector<Vec3> support_direction;
   std::vector<std::vector<Vec3>> key_at_build;  // [wall][particle]: Wall::gap_key at build
 };
 

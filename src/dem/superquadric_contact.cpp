@@ -419,8 +419,9 @@ SqResult superquadric_plane(const SqBody& a, const Vec3& origin, const Vec3& nor
   return SqResult::Touching;
 }
 
-SqResult superquadric_cylinder_side(const SqBody& a, const Vec3& origin, const Vec3& axis, double radius,
-                                    double half_length, ContactGeometry& g) {
+namespace {
+SqResult cylinder_side_from(const SqBody& a, const Vec3& origin, const Vec3& axis, double radius,
+                            double half_length, ContactGeometry& g, const Vec3& start_direction) {
   // The grain's point farthest from the axis has a radial outward normal: iterate the support
   // point in the radial direction through the current estimate (converges in a few steps for a
   // grain much smaller than the cylinder).
@@ -433,7 +434,10 @@ SqResult superquadric_cylinder_side(const SqBody& a, const Vec3& origin, const V
   // not touch its inside.
   if (rad.norm() + a.bound <= radius || rad.norm() >= radius) return SqResult::Apart;
   if (rad.squaredNorm() == 0) rad = axis.unitOrthogonal();
-  Vec3 e = rad.normalized(), s = a.centre;
+  // Last step's direction, still radial after the container turned a little, is far closer to
+  // the fixed point than the direction through the centre.
+  const Vec3 start = start_direction - start_direction.dot(axis) * axis;
+  Vec3 e = start.squaredNorm() > 0.5 ? start.normalized() : rad.normalized(), s = a.centre;
   for (int it = 0; it < 8; ++it) {
     s = a.centre + a.rotation * superquadric_support(a.half_axes, a.n, a.rotation.transpose() * e);
     const Vec3 next = radial_of(s).normalized();
@@ -449,6 +453,14 @@ SqResult superquadric_cylinder_side(const SqBody& a, const Vec3& origin, const V
   g.overlap = depth;
   g.point = s - 0.5 * depth * e;
   return SqResult::Touching;
+}
+}  // namespace
+
+SqResult superquadric_cylinder_side(const SqBody& a, const Vec3& origin, const Vec3& axis, double radius,
+                                    double half_length, ContactGeometry& g, Vec3* warm) {
+  const SqResult r = cylinder_side_from(a, origin, axis, radius, half_length, g, warm ? *warm : Vec3::Zero());
+  if (warm) *warm = r == SqResult::Touching ? Vec3(-g.normal) : Vec3::Zero();
+  return r;
 }
 
 SqResult superquadric_cylinder_cap(const SqBody& a, const Vec3& origin, const Vec3& axis, double radius,

@@ -113,8 +113,11 @@ double plane_gap(const SqBody& a, const SqBody& b, const Vec3& normal);
 // A against B; on Touching, g.normal points from B into A.
 SqResult superquadric_pair(const SqBody& a, const SqBody& b, SuperquadricWarmStart& warm, ContactGeometry& g);
 SqResult superquadric_plane(const SqBody& a, const Vec3& origin, const Vec3& normal, ContactGeometry& g);
+// warm (optional, in/out): the outward radial direction of the contact found last step, zero if
+// none; the support iteration starts there (two support points instead of about five) and
+// leaves this step's direction, or zero when apart.
 SqResult superquadric_cylinder_side(const SqBody& a, const Vec3& origin, const Vec3& axis, double radius,
-                                    double half_length, ContactGeometry& g);
+                                    double half_length, ContactGeometry& g, Vec3* warm = nullptr);
 SqResult superquadric_cylinder_cap(const SqBody& a, const Vec3& origin, const Vec3& axis, double radius,
                                    double half_length, int side, ContactGeometry& g);
 // Two-sided triangle; `where` reports the region the contact lies in (for shared-feature rules).

@@ -1,0 +1,125 @@
+// A super-quadric against the inside of a cylinder: the contact is the grain's point farthest
+// from the axis, found by iterating the support point along the radial direction. Checked: the
+// point is a fixed point of that iteration (on the surface, its surface normal radial, no sampled
+// surface point farther out), and a start from
+// last step's direction (the warm start the wall pass keeps) or from any nearby direction ends
+// at the same contact as the cold start from the centre's radial direction.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <random>
+
+#include "dem/superquadric_contact.hpp"
+#include "dem/superquadric_geometry.hpp"
+#include "paper_grains.hpp"
+
+using namespace drumroll;
+using namespace drumroll::dem;
+
+namespace {
+
+constexpr double kRadius = 0.0375, kHalfLength = 0.1;  // the paper's container
+const Vec3 kOrigin(0.01, -0.02, 0.003);
+const Vec3 kAxis = Vec3(0.2, 0.1, 1.0).normalized();
+
+SqBody body(const Vec3& c, const Quat& q, const test::PaperGrainShape& s) {
+  return SqBody(c, q.toRotationMatrix(), s.half_axes, s.n, superquadric_bound_radius(s.half_axes, s.n), false);
+}
+
+Vec3 radial(const Vec3& p) {
+  const Vec3 d = p - kOrigin;
+  return d - d.dot(kAxis) * kAxis;
+}
+
+// A grain pressed into the wall: its centre a random fraction of its bound inside the shell.
+SqBody grain_at_wall(std::mt19937& rng, const test::PaperGrainShape& s) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const Vec3 side = radial(kOrigin + test::random_direction(rng)).normalized();
+  const double bound = superquadric_bound_radius(s.half_axes, s.n);
+  const Vec3 c = kOrigin + (kRadius - bound * (0.5 + 0.45 * u(rng))) * side + 0.05 * (u(rng) - 0.5) * kAxis;
+  return body(c, s.q, s);
+}
+
+}  // namespace
+
+TEST_CASE("the cylinder-side contact is the grain's point farthest from the axis", "[superquadric]") {
+  std::mt19937 rng(41);
+  int touching = 0;
+  double worst_radial = 0, worst_surface = 0;
+  for (int t = 0; t < 400; ++t) {
+    const test::PaperGrainShape s = test::random_paper_shape(rng);
+    const SqBody a = grain_at_wall(rng, s);
+    ContactGeometry g;
+    if (superquadric_cylinder_side(a, kOrigin, kAxis, kRadius, kHalfLength, g) != SqResult::Touching) continue;
+    ++touching;
+    const Vec3 deepest = g.point - 0.5 * g.overlap * g.normal;  // the grain's surface point
+    // Radial: the normal points back along the radius through the deepest point.
+    worst_radial = std::max(worst_radial, (radial(deepest).normalized() + g.normal).norm());
+    // On the surface, with its outward surface normal along -g.normal.
+    const Gauge G = gauge(a, deepest, false);
+    worst_surface = std::max(worst_surface, std::abs(G.g - 1.0));
+    worst_radial = std::max(worst_radial, (G.grad.normalized() + g.normal).norm());
+    // No sampled surface point lies farther out (directions around the contact's).
+    for (int k = 0; k < 40; ++k) {
+      const Vec3 d = (-g.normal + 0.3 * test::random_direction(rng)).normalized();
+      const Vec3 p = a.centre + a.rotation * superquadric_support(s.half_axes, s.n, a.rotation.transpose() * d);
+      CHECK(radial(p).norm() <= radial(deepest).norm() + 1e-15);
+    }
+  }
+  CHECK(touching > 350);
+  CHECK(worst_radial < 1e-5);
+  CHECK(worst_surface < 1e-12);
+}
+
+TEST_CASE("a warm-started cylinder-side contact ends where the cold start ends", "[superquadric]") {
+  std::mt19937 rng(43);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int compared = 0;
+  double worst_depth = 0, worst_normal = 0;
+  for (int t = 0; t < 400; ++t) {
+    const test::PaperGrainShape s = test::random_paper_shape(rng);
+    const SqBody a = grain_at_wall(rng, s);
+    Vec3 warm = Vec3::Zero();
+    ContactGeometry g0;
+    if (superquadric_cylinder_side(a, kOrigin, kAxis, kRadius, kHalfLength, g0, &warm) != SqResult::Touching) {
+      CHECK(warm == Vec3::Zero());
+      continue;
+    }
+    CHECK((warm + g0.normal).norm() == 0.0);  // it keeps the contact's outward direction
+    // One step later: moved by a few micrometres and turned by a milliradian; also restarted
+    // from a direction several degrees off (a stale or carried-over warm start).
+    const Quat turn(Eigen::AngleAxisd(1e-3, test::random_direction(rng)));
+    const SqBody b = body(a.centre + 3e-6 * test::random_direction(rng), turn * s.q, s);
+    ContactGeometry cold, warmed, off;
+    const SqResult rc = superquadric_cylinder_side(b, kOrigin, kAxis, kRadius, kHalfLength, cold);
+    Vec3 w = warm;
+    const SqResult rw = superquadric_cylinder_side(b, kOrigin, kAxis, kRadius, kHalfLength, warmed, &w);
+    Vec3 w_off = (warm + 0.1 * Vec3(u(rng), u(rng), u(rng))).normalized();
+    const SqResult ro = superquadric_cylinder_side(b, kOrigin, kAxis, kRadius, kHalfLength, off, &w_off);
+    REQUIRE(rc == rw);
+    REQUIRE(rc == ro);
+    if (rc != SqResult::Touching) continue;
+    ++compared;
+    for (const ContactGeometry* g : {&warmed, &off}) {
+      worst_depth = std::max(worst_depth, std::abs(g->overlap - cold.overlap));
+      worst_normal = std::max(worst_normal, (g->normal - cold.normal).norm());
+    }
+  }
+  CHECK(compared > 350);
+  // The iteration stops once the direction moves by < 1e-6; the depth error is second order in it.
+  CHECK(worst_depth < 1e-13);
+  CHECK(worst_normal < 1e-6);
+}
+
+TEST_CASE("a cylinder-side warm start is dropped once the grain leaves the wall", "[superquadric]") {
+  std::mt19937 rng(47);
+  const test::PaperGrainShape s = test::random_paper_shape(rng);
+  const SqBody a = grain_at_wall(rng, s);
+  Vec3 warm = Vec3::Zero();
+  ContactGeometry g;
+  REQUIRE(superquadric_cylinder_side(a, kOrigin, kAxis, kRadius, kHalfLength, g, &warm) == SqResult::Touching);
+  REQUIRE(warm.norm() > 0.99);
+  const Vec3 inward = -radial(a.centre).normalized();
+  const SqBody away = body(a.centre + 2.0 * superquadric_bound_radius(s.half_axes, s.n) * inward, s.q, s);
+  CHECK(superquadric_cylinder_side(away, kOrigin, kAxis, kRadius, kHalfLength, g, &warm) == SqResult::Apart);
+  CHECK(warm == Vec3::Zero());
+}

@@ -14,8 +14,6 @@ struct ContactHistory {
   double damping = 0.0;    // C_n of the pair, set when the contact starts [N s/m]
 };
 
-enum class PairActivity : std::uint8_t { Apart = 0, Active = 1 };
-
 struct WallCandidate {
   std::int32_t wall = 0;
   std::int32_t feature = 0;  // cylinder part, or triangle index of a mesh

@@ -21,7 +21,6 @@ void World::compute_pair_contacts(double dt_history) {
 
   const double dt = settings_.dt;
   const bool only_spheres = !has_superquadrics_;
-  PairActivity* const active = pair_active_.data();
   ContactHistory* const history = pair_history_.data();
   if (has_superquadrics_) sq_bodies_.resize(n);
 #pragma omp parallel for schedule(static)
@@ -82,17 +81,15 @@ void World::compute_pair_contacts(double dt_history) {
           }
           ContactHistory& hist = history[k];
           if (!touching) {
-            if (active[k] == PairActivity::Active) {
+            if (hist.overlap > 0 || hist.xi.squaredNorm() > 0) {
               // A contact that has just opened releases its tangential spring: that energy is lost.
               const double released = 0.5 * tangential_elastic_energy(law, hist.xi);
               es += released;
               diss[kSlidingPP][j] += released;
               hist = ContactHistory{};
-              active[k] = PairActivity::Apart;
             }
             continue;
           }
-          active[k] = PairActivity::Active;
           const Vec3 arm_i = g.point - xi, arm_j = g.point - s.x[j];
           const Vec3 v_half = vi + wi.cross(arm_i) - s.v[j] - s.omega[j].cross(arm_j);
           const Vec3 v_end = vi_end + wi_end.cross(arm_i) - s.v_end[j] - s.omega_end[j].cross(arm_j);

@@ -206,17 +206,9 @@ void World::rebuild_contacts() {
       }
     }
   }
-  mark_active_pairs();
   build_wall_candidates(old_of_new);
   pair_margin_ = wall_margin_ = settings_.skin;
   pair_growth_ = wall_growth_ = 0;
-}
-
-void World::mark_active_pairs() {
-  pair_active_.resize(pair_history_.size());
-  for (std::size_t k = 0; k < pair_history_.size(); ++k)
-    pair_active_[k] = (pair_history_[k].overlap > 0 || pair_history_[k].xi.squaredNorm() > 0) ? PairActivity::Active
-                                                                                               : PairActivity::Apart;
 }
 
 EnergyTotals World::energy() const {

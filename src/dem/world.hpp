@@ -104,7 +104,6 @@ class World {
   void wall_contacts_of(std::size_t i, double dt_history, Vec3& f, Vec3& torque,
                         std::vector<Vec3>& wall_force, std::vector<Vec3>& wall_torque);
   void compute_forces(double dt_history);
-  void mark_active_pairs();  // pair_active_ from pair_history_ (after a rebuild or a restore)
 
   Particles particles_;
   std::vector<Wall> walls_;
@@ -113,11 +112,6 @@ class World {
 
   NeighborList nlist_;
   std::vector<ContactHistory> pair_history_;
-  // Whether pair_history_ holds a live contact (overlap or spring), aligned with it: the pair
-  // loop reads a candidate's 40-byte history only for active ones, and most candidates never
-  // touch. (An enum, not a uint8_t: a store through a char type may alias anything and would
-  // make the compiler reload every array pointer of the pair loop after it.)
-  std::vector<PairActivity> pair_active_;
   WallContactList wall_list_;
   std::vector<SuperquadricWarmStart> pair_warm_;  // aligned with the list; empty without SQs
   // Per grain when there are super-quadrics, refreshed at the start of each pair pass (which

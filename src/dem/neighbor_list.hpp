@@ -6,7 +6,7 @@
 //
 // Particles must be sorted by cell when the list is built (World does so). Then they fall into
 // contiguous slabs across the grid's longest axis, each as thick as the longest pair reach, and
-// every pair (i, j > i) has j in i's slab or the next: slabs of one parity can be processed in
+// every pair (i, j > i) has j in i's slab or the next: slabs two apart can be processed in
 // parallel with each thread writing to both grains of its pairs, in an order that does not
 // depend on the thread count.
 #include <cstdint>

@@ -21,7 +21,6 @@ void World::compute_pair_contacts(double dt_history) {
 
   const double dt = settings_.dt;
   const bool only_spheres = !has_superquadrics_;
-  ContactHistory* const history = pair_history_.data();
   if (has_superquadrics_) sq_bodies_.resize(n);
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
@@ -79,7 +78,7 @@ void World::compute_pair_contacts(double dt_history) {
               touching = res == SqResult::Touching;
             }
           }
-          ContactHistory& hist = history[k];
+          ContactHistory& hist = pair_history_[k];
           if (!touching) {
             if (hist.overlap > 0 || hist.xi.squaredNorm() > 0) {
               // A contact that has just opened releases its tangential spring: that energy is lost.

@@ -57,6 +57,73 @@ struct AnisotropicBlock {
 
 std::size_t blocks_of_four(std::size_t n) { return (n + 3) / 4; }
 
+// Four spheres in a row. Their Vec3 entries are 12 consecutive doubles in each array, so the
+// translational and angular kicks and the drift run as flat loops of 12 that the compiler turns
+// into a few vector instructions; grain by grain the same arithmetic costs ~140 scalar
+// instructions. Every element gets exactly the grain-by-grain operations.
+struct SphereBlock {
+  double hm[12], hi[12];  // h / m and h / I of each element's grain
+  SphereBlock(const ParticleProperties& pr, std::size_t first, double h) {
+    for (int d = 0; d < 12; ++d) {
+      hm[d] = h * pr.inv_mass[first + d / 3];
+      hi[d] = h * pr.inv_inertia[first + d / 3].x();
+    }
+  }
+};
+
+// Opening kick and drift of four spheres; returns the largest squared speed after the kick.
+double kick_drift_spheres(ParticleState& st, const ParticleProperties& pr, std::size_t first, double dt) {
+  const SphereBlock b(pr, first, 0.5 * dt);
+  double* __restrict v = st.v[first].data();
+  double* __restrict x = st.x[first].data();
+  double* __restrict v_end = st.v_end[first].data();
+  double* __restrict w = st.omega[first].data();
+  double* __restrict w_end = st.omega_end[first].data();
+  const double* __restrict f = st.f[first].data();
+  const double* __restrict t = st.torque[first].data();
+#pragma omp simd
+  for (int d = 0; d < 12; ++d) {
+    v[d] += b.hm[d] * f[d];
+    x[d] += dt * v[d];
+    v_end[d] = v[d] + b.hm[d] * f[d];
+    w[d] += b.hi[d] * t[d];
+    w_end[d] = w[d] + b.hi[d] * t[d];
+  }
+  double vmax2 = 0;
+  for (int k = 0; k < 4; ++k) vmax2 = std::max(vmax2, v[3 * k] * v[3 * k] + v[3 * k + 1] * v[3 * k + 1] + v[3 * k + 2] * v[3 * k + 2]);
+  return vmax2;
+}
+
+void kick_spheres(ParticleState& st, const ParticleProperties& pr, std::size_t first, double dt) {
+  const SphereBlock b(pr, first, 0.5 * dt);
+  double* __restrict v = st.v[first].data();
+  double* __restrict w = st.omega[first].data();
+  const double* __restrict f = st.f[first].data();
+  const double* __restrict t = st.torque[first].data();
+#pragma omp simd
+  for (int d = 0; d < 12; ++d) {
+    v[d] += b.hm[d] * f[d];
+    w[d] += b.hi[d] * t[d];
+  }
+}
+
+// A sphere's orientation never feeds back into its dynamics; it is tracked for output only, so
+// the cheaper first-order update q += h (0, omega) q, renormalised, is enough (omega: the
+// angular velocity after the opening kick).
+void turn_sphere(Quat& q, const Vec3& omega, double h) {
+  const Vec3 w = h * omega;
+  const Quat q0 = q;
+  const Eigen::Vector4d q1 = q0.coeffs() + Eigen::Vector4d(q0.w() * w.x() + w.y() * q0.z() - w.z() * q0.y(),
+                                                           q0.w() * w.y() + w.z() * q0.x() - w.x() * q0.z(),
+                                                           q0.w() * w.z() + w.x() * q0.y() - w.y() * q0.x(),
+                                                           -w.dot(q0.vec()));
+  // |q1|^2 = 1 + e with e ~ |h omega|^2, tiny: 1/sqrt(1 + e) by its series, exact to round-off
+  // below 1e-5 and far cheaper than a square root and a division.
+  const double e = q1.squaredNorm() - 1.0;
+  const double scale = std::abs(e) < 1e-5 ? 1.0 - e * (0.5 - 0.375 * e) : 1.0 / std::sqrt(1.0 + e);
+  q.coeffs() = scale * q1;
+}
+
 }  // namespace
 
 void free_rotation(Quat& q, Vec3& L, const Vec3& inertia, double dt) {
@@ -78,30 +145,23 @@ double kick_drift(Particles& p, double dt) {
   double vmax2 = 0;
 #pragma omp parallel for schedule(static) reduction(max : vmax2)
   for (std::size_t block = 0; block < blocks; ++block) {
-    const std::size_t end = std::min(4 * block + 4, p.size());
-    for (std::size_t i = 4 * block; i < end; ++i) {
+    const std::size_t first = 4 * block, end = std::min(first + 4, p.size());
+    const int members = anisotropic_members(p, block);
+    if (members == 0 && end == first + 4) {
+      vmax2 = std::max(vmax2, kick_drift_spheres(s, pr, first, dt));
+      for (std::size_t i = first; i < end; ++i) turn_sphere(s.q[i], s.omega[i], h);
+      continue;
+    }
+    for (std::size_t i = first; i < end; ++i) {
       s.v[i] += h * pr.inv_mass[i] * s.f[i];
       s.x[i] += dt * s.v[i];
       s.v_end[i] = s.v[i] + h * pr.inv_mass[i] * s.f[i];
       vmax2 = std::max(vmax2, s.v[i].squaredNorm());
       if (!isotropic(pr, i)) continue;
       s.omega[i] += h * pr.inv_inertia[i].x() * s.torque[i];
-      // A sphere's orientation never feeds back into its dynamics; it is tracked for output
-      // only, so the cheaper first-order update q += dt/2 (0, omega) q, renormalised, is enough.
-      const Vec3 w = h * s.omega[i];
-      const Quat& q0 = s.q[i];
-      const Eigen::Vector4d q1 = q0.coeffs() + Eigen::Vector4d(q0.w() * w.x() + w.y() * q0.z() - w.z() * q0.y(),
-                                                               q0.w() * w.y() + w.z() * q0.x() - w.x() * q0.z(),
-                                                               q0.w() * w.z() + w.x() * q0.y() - w.y() * q0.x(),
-                                                               -w.dot(q0.vec()));
-      // |q1|^2 = 1 + e with e ~ |h omega|^2, tiny: 1/sqrt(1 + e) by its series, exact to round-off
-      // below 1e-5 and far cheaper than a square root and a division.
-      const double e = q1.squaredNorm() - 1.0;
-      const double scale = std::abs(e) < 1e-5 ? 1.0 - e * (0.5 - 0.375 * e) : 1.0 / std::sqrt(1.0 + e);
-      s.q[i].coeffs() = scale * q1;
+      turn_sphere(s.q[i], s.omega[i], h);
       s.omega_end[i] = s.omega[i] + h * pr.inv_inertia[i].x() * s.torque[i];
     }
-    const int members = anisotropic_members(p, block);
     if (members == 0) continue;
     AnisotropicBlock g(p, block, members);
     Vec3Lanes L = g.kicked_momentum(h);
@@ -124,12 +184,16 @@ void kick(Particles& p, double dt) {
   const double h = 0.5 * dt;
 #pragma omp parallel for schedule(static)
   for (std::size_t block = 0; block < blocks; ++block) {
-    const std::size_t end = std::min(4 * block + 4, p.size());
-    for (std::size_t i = 4 * block; i < end; ++i) {
+    const std::size_t first = 4 * block, end = std::min(first + 4, p.size());
+    const int members = anisotropic_members(p, block);
+    if (members == 0 && end == first + 4) {
+      kick_spheres(s, pr, first, dt);
+      continue;
+    }
+    for (std::size_t i = first; i < end; ++i) {
       s.v[i] += h * pr.inv_mass[i] * s.f[i];
       if (isotropic(pr, i)) s.omega[i] += h * pr.inv_inertia[i].x() * s.torque[i];
     }
-    const int members = anisotropic_members(p, block);
     if (members == 0) continue;
     const AnisotropicBlock g(p, block, members);
     const Vec3Lanes omega = g.angular_velocity(g.kicked_momentum(h));

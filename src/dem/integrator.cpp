@@ -71,40 +71,39 @@ struct SphereBlock {
   }
 };
 
-// Opening kick and drift of four spheres; returns the largest squared speed after the kick.
-double kick_drift_spheres(ParticleState& st, const ParticleProperties& pr, std::size_t first, double dt) {
-  const SphereBlock b(pr, first, 0.5 * dt);
+// Half kick of four spheres: v and omega advance by h a.
+void kick_spheres(ParticleState& st, const SphereBlock& b, std::size_t first) {
   double* __restrict v = st.v[first].data();
-  double* __restrict x = st.x[first].data();
-  double* __restrict v_end = st.v_end[first].data();
   double* __restrict w = st.omega[first].data();
-  double* __restrict w_end = st.omega_end[first].data();
   const double* __restrict f = st.f[first].data();
   const double* __restrict t = st.torque[first].data();
 #pragma omp simd
   for (int d = 0; d < 12; ++d) {
     v[d] += b.hm[d] * f[d];
+    w[d] += b.hi[d] * t[d];
+  }
+}
+
+// Opening kick and drift of four spheres, with the end-of-step velocity predictions; returns the
+// largest squared speed after the kick.
+double kick_drift_spheres(ParticleState& st, const SphereBlock& b, std::size_t first, double dt) {
+  kick_spheres(st, b, first);
+  double* __restrict x = st.x[first].data();
+  double* __restrict v_end = st.v_end[first].data();
+  double* __restrict w_end = st.omega_end[first].data();
+  const double* __restrict v = st.v[first].data();
+  const double* __restrict w = st.omega[first].data();
+  const double* __restrict f = st.f[first].data();
+  const double* __restrict t = st.torque[first].data();
+#pragma omp simd
+  for (int d = 0; d < 12; ++d) {
     x[d] += dt * v[d];
     v_end[d] = v[d] + b.hm[d] * f[d];
-    w[d] += b.hi[d] * t[d];
     w_end[d] = w[d] + b.hi[d] * t[d];
   }
   double vmax2 = 0;
   for (int k = 0; k < 4; ++k) vmax2 = std::max(vmax2, v[3 * k] * v[3 * k] + v[3 * k + 1] * v[3 * k + 1] + v[3 * k + 2] * v[3 * k + 2]);
   return vmax2;
-}
-
-void kick_spheres(ParticleState& st, const ParticleProperties& pr, std::size_t first, double dt) {
-  const SphereBlock b(pr, first, 0.5 * dt);
-  double* __restrict v = st.v[first].data();
-  double* __restrict w = st.omega[first].data();
-  const double* __restrict f = st.f[first].data();
-  const double* __restrict t = st.torque[first].data();
-#pragma omp simd
-  for (int d = 0; d < 12; ++d) {
-    v[d] += b.hm[d] * f[d];
-    w[d] += b.hi[d] * t[d];
-  }
 }
 
 // A sphere's orientation never feeds back into its dynamics; it is tracked for output only, so
@@ -148,7 +147,7 @@ double kick_drift(Particles& p, double dt) {
     const std::size_t first = 4 * block, end = std::min(first + 4, p.size());
     const int members = anisotropic_members(p, block);
     if (members == 0 && end == first + 4) {
-      vmax2 = std::max(vmax2, kick_drift_spheres(s, pr, first, dt));
+      vmax2 = std::max(vmax2, kick_drift_spheres(s, SphereBlock(pr, first, h), first, dt));
       for (std::size_t i = first; i < end; ++i) turn_sphere(s.q[i], s.omega[i], h);
       continue;
     }
@@ -187,7 +186,7 @@ void kick(Particles& p, double dt) {
     const std::size_t first = 4 * block, end = std::min(first + 4, p.size());
     const int members = anisotropic_members(p, block);
     if (members == 0 && end == first + 4) {
-      kick_spheres(s, pr, first, dt);
+      kick_spheres(s, SphereBlock(pr, first, h), first);
       continue;
     }
     for (std::size_t i = first; i < end; ++i) {

@@ -14,6 +14,15 @@ struct ContactHistory {
   double damping = 0.0;    // C_n of the pair, set when the contact starts [N s/m]
 };
 
+// Whether a candidate's history holds a live contact (an overlap or a spring). An enum, not a
+// uint8_t: a store through a char type may alias anything and would make the compiler reload
+// every array pointer of the pair loop after it.
+enum class PairActivity : std::uint8_t { Apart = 0, Active = 1 };
+
+inline PairActivity activity_of(const ContactHistory& h) {
+  return (h.overlap > 0 || h.xi.squaredNorm() > 0) ? PairActivity::Active : PairActivity::Apart;
+}
+
 struct WallCandidate {
   std::int32_t wall = 0;
   std::int32_t feature = 0;  // cylinder part, or triangle index of a mesh

@@ -2,7 +2,17 @@
 // its force, torques and losses are added to both grains directly. Runs of slabs that share no
 // grain go in parallel (see neighbor_list.hpp): no grain is written by two threads at once, and
 // every grain's contributions arrive in the same order whatever the thread count.
+//
+// A bed of spheres goes in two passes per slab range: first every candidate's distance, which
+// lists without a branch the pairs that touch or have just come apart (known from one activity
+// byte per candidate, not from its 40-byte history); then the forces of that list, fetching the
+// histories ahead. In the rotating drum 93 % of the candidates are apart (about 14 600 of
+// 215 000 touch in a step), so the first pass no longer streams their histories. The pairs and
+// their order are those of one pass: built with -ffp-contract=off the results equal the one-pass
+// loop's to the bit (with contraction, the compiler fuses multiply-adds differently).
 #include <algorithm>
+#include <cstdint>
+#include <vector>
 
 #include "dem/contact_force.hpp"
 #include "dem/sphere_geometry.hpp"
@@ -10,6 +20,32 @@
 #include "dem/world.hpp"
 
 namespace drumroll::dem {
+
+namespace {
+
+// Grain i of the pairs being evaluated: its state, loaded once for all its partners.
+struct GrainI {
+  Vec3 x, v, w, v_end, w_end;
+  double r, inv_m;
+  GrainI(const ParticleState& s, const ParticleProperties& pr, std::int64_t i)
+      : x(s.x[i]), v(s.v[i]), w(s.omega[i]), v_end(s.v_end[i]), w_end(s.omega_end[i]),
+        r(pr.bound_radius[i]), inv_m(pr.inv_mass[i]) {}
+};
+
+// What grain i gathers over its partners, added to its arrays once at the end.
+struct GrainSums {
+  Vec3 f = Vec3::Zero(), torque = Vec3::Zero();
+  double e_normal = 0, e_tangential = 0, e_sliding = 0;
+};
+
+// How many live pairs ahead the second pass fetches histories, enough to cover a miss.
+constexpr std::size_t kPrefetchAhead = 8;
+
+struct PairRef {
+  std::int32_t i, k;  // grain i and its list entry k
+};
+
+}  // namespace
 
 void World::compute_pair_contacts(double dt_history) {
   ParticleState& s = particles_.state;
@@ -28,6 +64,116 @@ void World::compute_pair_contacts(double dt_history) {
     s.torque[i] = Vec3::Zero();
     if (has_superquadrics_) sq_bodies_[i] = superquadric_body(particles_, i);
   }
+
+  // Pair k = (i, j) with its geometry: the force, torques and losses of a touching pair, or the
+  // release of the tangential spring of one that has just come apart.
+  auto resolve = [&](const GrainI& gi, GrainSums& sum, std::int32_t k, std::int32_t j, bool touching,
+                     const ContactGeometry& g) {
+    ContactHistory& hist = pair_history_[k];
+    if (!touching) {
+      if (pair_active_[k] == PairActivity::Active) {
+        // A contact that has just opened releases its tangential spring: that energy is lost.
+        const double released = 0.5 * tangential_elastic_energy(law, hist.xi);
+        sum.e_sliding += released;
+        diss[kSlidingPP][j] += released;
+        hist = ContactHistory{};
+        pair_active_[k] = PairActivity::Apart;
+      }
+      return;
+    }
+    pair_active_[k] = PairActivity::Active;
+    const Vec3 arm_i = g.point - gi.x, arm_j = g.point - s.x[j];
+    const Vec3 v_half = gi.v + gi.w.cross(arm_i) - s.v[j] - s.omega[j].cross(arm_j);
+    const Vec3 v_end = gi.v_end + gi.w_end.cross(arm_i) - s.v_end[j] - s.omega_end[j].cross(arm_j);
+    if (hist.damping == 0.0) hist.damping = normal_damping(law, 1.0 / (gi.inv_m + pr.inv_mass[j]));
+    const ContactResult c = contact_force(law, g, v_half, v_end, hist.damping, dt_history, hist.xi);
+    hist.overlap = g.overlap;
+    sum.f += c.force;
+    sum.torque += arm_i.cross(c.force);
+    s.f[j] -= c.force;
+    s.torque[j] -= arm_j.cross(c.force);
+    // Each pair's loss is shared equally by its two grains.
+    sum.e_normal += 0.5 * c.e_normal, sum.e_tangential += 0.5 * c.e_tangential, sum.e_sliding += 0.5 * c.e_sliding;
+    diss[kNormalDashpotPP][j] += 0.5 * c.e_normal;
+    diss[kTangentialDashpotPP][j] += 0.5 * c.e_tangential;
+    diss[kSlidingPP][j] += 0.5 * c.e_sliding;
+  };
+  auto add_sums = [&](std::int64_t i, const GrainSums& sum) {
+    s.f[i] += sum.f;
+    s.torque[i] += sum.torque;
+    diss[kNormalDashpotPP][i] += sum.e_normal;
+    diss[kTangentialDashpotPP][i] += sum.e_tangential;
+    diss[kSlidingPP][i] += sum.e_sliding;
+  };
+
+  // Spheres, grains [first, end): the two passes (see the top of the file).
+  auto sphere_range = [&](std::int64_t first, std::int64_t end) {
+    // Each thread keeps its list between steps: no allocation once it has grown.
+    static thread_local std::vector<PairRef> live;
+    live.resize(std::max<std::size_t>(live.size(), static_cast<std::size_t>(nlist_.start[end] - nlist_.start[first])));
+    std::size_t count = 0;
+    for (std::int64_t i = first; i < end; ++i) {
+      const Vec3 xi = s.x[i];
+      const double ri = pr.bound_radius[i];
+      for (std::int32_t k = nlist_.start[i]; k < nlist_.start[i + 1]; ++k) {
+        const std::int32_t j = nlist_.partner[k];
+        const double reach = ri + pr.bound_radius[j];
+        const bool keep = ((xi - s.x[j]).squaredNorm() < reach * reach) | (pair_active_[k] == PairActivity::Active);
+        live[count] = {static_cast<std::int32_t>(i), k};
+        count += keep;
+      }
+    }
+    for (std::size_t e = 0; e < count;) {
+      const std::int32_t i = live[e].i;
+      const GrainI gi(s, pr, i);
+      GrainSums sum;
+      for (; e < count && live[e].i == i; ++e) {
+        // The histories of the live pairs are scattered through the list: fetch ahead.
+        if (e + kPrefetchAhead < count) __builtin_prefetch(&pair_history_[live[e + kPrefetchAhead].k]);
+        const std::int32_t k = live[e].k, j = nlist_.partner[k];
+        ContactGeometry g;
+        const bool touching = sphere_sphere(gi.x, gi.r, s.x[j], pr.bound_radius[j], g);
+        resolve(gi, sum, k, j, touching, g);
+      }
+      add_sums(i, sum);
+    }
+  };
+
+  // Any shapes, grains [first, end): one pass. (failures: the calling thread's count.)
+  auto mixed_range = [&](std::int64_t first, std::int64_t end, std::int64_t& failures) {
+    for (std::int64_t i = first; i < end; ++i) {
+      const bool sphere_i = pr.shape[i] == ShapeKind::Sphere;
+      const GrainI gi(s, pr, i);
+      GrainSums sum;
+      for (std::int32_t k = nlist_.start[i]; k < nlist_.start[i + 1]; ++k) {
+        const std::int32_t j = nlist_.partner[k];
+        ContactGeometry g;
+        bool touching;
+        if (sphere_i && pr.shape[j] == ShapeKind::Sphere) {
+          touching = sphere_sphere(gi.x, gi.r, s.x[j], pr.bound_radius[j], g);
+        } else {
+          SuperquadricWarmStart& warm = pair_warm_[k];
+          const double reach = gi.r + pr.bound_radius[j];
+          if ((s.x[j] - gi.x).squaredNorm() >= reach * reach) {
+            // Bounding spheres apart. The slack is not kept up to date meanwhile, so it is
+            // void; the bound it would take from the spheres is ~0 where they start to overlap.
+            if (warm.slack != 0) warm.slack = 0;
+            touching = false;
+          } else if (warm.slack > 0 &&
+                     (warm.slack -= separation_loss({gi.x, gi.v, gi.w, gi.r},
+                                                    {s.x[j], s.v[j], s.omega[j], pr.bound_radius[j]}, dt)) > 0) {
+            touching = false;  // known to be apart: no solve while the margin lasts
+          } else {
+            const SqResult res = superquadric_pair(sq_bodies_[i], sq_bodies_[j], warm, g);
+            failures += (res == SqResult::Failed);
+            touching = res == SqResult::Touching;
+          }
+        }
+        resolve(gi, sum, k, j, touching, g);
+      }
+      add_sums(i, sum);
+    }
+  };
 
   // Slabs go in runs of consecutive slabs. First every run but its last slab, the runs in
   // parallel and each swept in order by one thread, so the next slab's grains, loaded as
@@ -48,69 +194,9 @@ void World::compute_pair_contacts(double dt_history) {
       const std::int64_t last = std::min(slabs, (r + 1) * run) - 1;
       const std::int64_t first_slab = phase == 0 ? r * run : (final_run ? last + 1 : last);
       const std::int64_t end_slab = (phase == 0 && !final_run) ? last : last + 1;
-      for (std::int64_t i = nlist_.slab_start[first_slab]; i < nlist_.slab_start[end_slab]; ++i) {
-        const bool sphere_i = pr.shape[i] == ShapeKind::Sphere;
-        const Vec3 xi = s.x[i], vi = s.v[i], wi = s.omega[i];
-        const Vec3 vi_end = s.v_end[i], wi_end = s.omega_end[i];
-        const double ri = pr.bound_radius[i], inv_mi = pr.inv_mass[i];
-        Vec3 f = Vec3::Zero(), torque = Vec3::Zero();
-        double en = 0, et = 0, es = 0;
-        for (std::int32_t k = nlist_.start[i]; k < nlist_.start[i + 1]; ++k) {
-          const std::int32_t j = nlist_.partner[k];
-          ContactGeometry g;
-          bool touching;
-          if (only_spheres || (sphere_i && pr.shape[j] == ShapeKind::Sphere)) {
-            touching = sphere_sphere(xi, ri, s.x[j], pr.bound_radius[j], g);
-          } else {
-            SuperquadricWarmStart& warm = pair_warm_[k];
-            const double reach = ri + pr.bound_radius[j];
-            if ((s.x[j] - xi).squaredNorm() >= reach * reach) {
-              // Bounding spheres apart. The slack is not kept up to date meanwhile, so it is
-              // void; the bound it would take from the spheres is ~0 where they start to overlap.
-              if (warm.slack != 0) warm.slack = 0;
-              touching = false;
-            } else if (warm.slack > 0 &&
-                       (warm.slack -= separation_loss({xi, vi, wi, ri}, {s.x[j], s.v[j], s.omega[j], pr.bound_radius[j]}, dt)) > 0) {
-              touching = false;  // known to be apart: no solve while the margin lasts
-            } else {
-              const SqResult res = superquadric_pair(sq_bodies_[i], sq_bodies_[j], warm, g);
-              failures += (res == SqResult::Failed);
-              touching = res == SqResult::Touching;
-            }
-          }
-          ContactHistory& hist = pair_history_[k];
-          if (!touching) {
-            if (hist.overlap > 0 || hist.xi.squaredNorm() > 0) {
-              // A contact that has just opened releases its tangential spring: that energy is lost.
-              const double released = 0.5 * tangential_elastic_energy(law, hist.xi);
-              es += released;
-              diss[kSlidingPP][j] += released;
-              hist = ContactHistory{};
-            }
-            continue;
-          }
-          const Vec3 arm_i = g.point - xi, arm_j = g.point - s.x[j];
-          const Vec3 v_half = vi + wi.cross(arm_i) - s.v[j] - s.omega[j].cross(arm_j);
-          const Vec3 v_end = vi_end + wi_end.cross(arm_i) - s.v_end[j] - s.omega_end[j].cross(arm_j);
-          if (hist.damping == 0.0) hist.damping = normal_damping(law, 1.0 / (inv_mi + pr.inv_mass[j]));
-          const ContactResult c = contact_force(law, g, v_half, v_end, hist.damping, dt_history, hist.xi);
-          hist.overlap = g.overlap;
-          f += c.force;
-          torque += arm_i.cross(c.force);
-          s.f[j] -= c.force;
-          s.torque[j] -= arm_j.cross(c.force);
-          // Each pair's loss is shared equally by its two grains.
-          en += 0.5 * c.e_normal, et += 0.5 * c.e_tangential, es += 0.5 * c.e_sliding;
-          diss[kNormalDashpotPP][j] += 0.5 * c.e_normal;
-          diss[kTangentialDashpotPP][j] += 0.5 * c.e_tangential;
-          diss[kSlidingPP][j] += 0.5 * c.e_sliding;
-        }
-        s.f[i] += f;
-        s.torque[i] += torque;
-        diss[kNormalDashpotPP][i] += en;
-        diss[kTangentialDashpotPP][i] += et;
-        diss[kSlidingPP][i] += es;
-      }
+      const std::int64_t first = nlist_.slab_start[first_slab], end = nlist_.slab_start[end_slab];
+      if (only_spheres) sphere_range(first, end);
+      else mixed_range(first, end, failures);
     }
   }
   sq_failures_ += failures;

@@ -178,6 +178,7 @@ void World::rebuild_contacts() {
   const std::vector<SuperquadricWarmStart> old_warm = std::move(pair_warm_);
   nlist_.build(particles_.state.x, particles_.props.bound_radius, settings_.skin);
   pair_history_.assign(nlist_.entries(), ContactHistory{});
+  pair_active_.assign(nlist_.entries(), PairActivity::Apart);
   if (has_superquadrics_) pair_warm_.assign(nlist_.entries(), SuperquadricWarmStart{});
   if (!old_history.empty()) {
     const auto& x = particles_.state.x;
@@ -191,6 +192,7 @@ void World::rebuild_contacts() {
         if (ko < 0) continue;
         pair_history_[k] = old_history[ko];
         if (a > b) pair_history_[k].xi = -pair_history_[k].xi;  // seen from the other grain
+        pair_active_[k] = activity_of(pair_history_[k]);
         if (!has_superquadrics_ || old_warm.empty()) continue;
         SuperquadricWarmStart w = old_warm[ko];
         if (a > b && w.valid) {
@@ -209,6 +211,11 @@ void World::rebuild_contacts() {
   build_wall_candidates(old_of_new);
   pair_margin_ = wall_margin_ = settings_.skin;
   pair_growth_ = wall_growth_ = 0;
+}
+
+void World::mark_active_pairs() {
+  pair_active_.resize(pair_history_.size());
+  for (std::size_t k = 0; k < pair_history_.size(); ++k) pair_active_[k] = activity_of(pair_history_[k]);
 }
 
 EnergyTotals World::energy() const {

@@ -104,6 +104,7 @@ class World {
   void wall_contacts_of(std::size_t i, double dt_history, Vec3& f, Vec3& torque,
                         std::vector<Vec3>& wall_force, std::vector<Vec3>& wall_torque);
   void compute_forces(double dt_history);
+  void mark_active_pairs();  // pair_active_ from pair_history_ (after a rebuild or a restore)
 
   Particles particles_;
   std::vector<Wall> walls_;
@@ -112,6 +113,9 @@ class World {
 
   NeighborList nlist_;
   std::vector<ContactHistory> pair_history_;
+  // Aligned with pair_history_: which entries hold a live contact. The pair loop's first pass
+  // reads these bytes instead of every candidate's 40-byte history (most never touch).
+  std::vector<PairActivity> pair_active_;
   WallContactList wall_list_;
   std::vector<SuperquadricWarmStart> pair_warm_;  // aligned with the list; empty without SQs
   // Per grain when there are super-quadrics, refreshed at the start of each pair pass (which

@@ -138,6 +138,7 @@ void World::restore_state(const restart::StateArchive& a) {
   nlist_.restore_positions_at_build(a.vec3_array(kC + "pair_x_at_build", n));
   if (nlist_.start.size() != n + 1) throw restart::CheckpointError("checkpoint pair list does not match the grains");
   pair_history_ = history_from(a.real_array(kC + "pair_history"), nlist_.partner.size(), kC + "pair_history");
+  mark_active_pairs();
   // An older checkpoint's slack is in other units: it is dropped (each pair is solved again once).
   const bool slack_is_distance = a.reals.count(kC + "pair_warm_distance") > 0;
   const auto& warm = a.real_array(kC + (slack_is_distance ? "pair_warm_distance" : "pair_warm"));

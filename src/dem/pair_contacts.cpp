@@ -71,17 +71,15 @@ void World::compute_pair_contacts(double dt_history) {
                      const ContactGeometry& g) {
     ContactHistory& hist = pair_history_[k];
     if (!touching) {
-      if (pair_active_[k] == PairActivity::Active) {
+      if (activity_of(hist) == PairActivity::Active) {
         // A contact that has just opened releases its tangential spring: that energy is lost.
         const double released = 0.5 * tangential_elastic_energy(law, hist.xi);
         sum.e_sliding += released;
         diss[kSlidingPP][j] += released;
         hist = ContactHistory{};
-        pair_active_[k] = PairActivity::Apart;
       }
       return;
     }
-    pair_active_[k] = PairActivity::Active;
     const Vec3 arm_i = g.point - gi.x, arm_j = g.point - s.x[j];
     const Vec3 v_half = gi.v + gi.w.cross(arm_i) - s.v[j] - s.omega[j].cross(arm_j);
     const Vec3 v_end = gi.v_end + gi.w_end.cross(arm_i) - s.v_end[j] - s.omega_end[j].cross(arm_j);
@@ -134,6 +132,7 @@ void World::compute_pair_contacts(double dt_history) {
         ContactGeometry g;
         const bool touching = sphere_sphere(gi.x, gi.r, s.x[j], pr.bound_radius[j], g);
         resolve(gi, sum, k, j, touching, g);
+        pair_active_[k] = touching ? PairActivity::Active : PairActivity::Apart;
       }
       add_sums(i, sum);
     }

@@ -113,8 +113,9 @@ class World {
 
   NeighborList nlist_;
   std::vector<ContactHistory> pair_history_;
-  // Aligned with pair_history_: which entries hold a live contact. The pair loop's first pass
-  // reads these bytes instead of every candidate's 40-byte history (most never touch).
+  // Aligned with pair_history_: which entries hold a live contact. The spheres' pair loop reads
+  // these bytes in its first pass instead of every candidate's 40-byte history (most never
+  // touch), and keeps them; a world with super-quadrics (one pass) does not use them.
   std::vector<PairActivity> pair_active_;
   WallContactList wall_list_;
   std::vector<SuperquadricWarmStart> pair_warm_;  // aligned with the list; empty without SQs

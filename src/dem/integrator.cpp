@@ -123,6 +123,24 @@ void turn_sphere(Quat& q, const Vec3& omega, double h) {
   q.coeffs() = scale * q1;
 }
 
+// turn_sphere for the block of four spheres from `first`, in lanes: a quaternion is four
+// consecutive doubles (x, y, z, w), an angular velocity three.
+void turn_spheres(ParticleState& st, std::size_t first, double h) {
+  static_assert(sizeof(Quat) == 4 * sizeof(double) && sizeof(Vec3) == 3 * sizeof(double));
+  double* __restrict q = st.q[first].coeffs().data();
+  const double* __restrict omega = st.omega[first].data();
+#pragma omp simd
+  for (int k = 0; k < 4; ++k) {
+    const double wx = h * omega[3 * k], wy = h * omega[3 * k + 1], wz = h * omega[3 * k + 2];
+    const double x = q[4 * k], y = q[4 * k + 1], z = q[4 * k + 2], w = q[4 * k + 3];
+    const double x1 = x + (w * wx + wy * z - wz * y), y1 = y + (w * wy + wz * x - wx * z);
+    const double z1 = z + (w * wz + wx * y - wy * x), w1 = w - (wx * x + wy * y + wz * z);
+    const double e = (x1 * x1 + y1 * y1 + z1 * z1 + w1 * w1) - 1.0;
+    const double scale = std::abs(e) < 1e-5 ? 1.0 - e * (0.5 - 0.375 * e) : 1.0 / std::sqrt(1.0 + e);
+    q[4 * k] = scale * x1, q[4 * k + 1] = scale * y1, q[4 * k + 2] = scale * z1, q[4 * k + 3] = scale * w1;
+  }
+}
+
 }  // namespace
 
 void free_rotation(Quat& q, Vec3& L, const Vec3& inertia, double dt) {
@@ -148,7 +166,7 @@ double kick_drift(Particles& p, double dt) {
     const int members = anisotropic_members(p, block);
     if (members == 0 && end == first + 4) {
       vmax2 = std::max(vmax2, kick_drift_spheres(s, SphereBlock(pr, first, h), first, dt));
-      for (std::size_t i = first; i < end; ++i) turn_sphere(s.q[i], s.omega[i], h);
+      turn_spheres(s, first, h);
       continue;
     }
     for (std::size_t i = first; i < end; ++i) {

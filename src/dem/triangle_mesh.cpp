@@ -137,7 +137,10 @@ void TriangleMesh::build_grid(double typical_cutoff) {
   for (std::size_t t = 0; t < tri_vertices.size(); ++t)
     mean_edge += (vertex(static_cast<int>(t), 1) - vertex(static_cast<int>(t), 0)).norm();
   mean_edge /= static_cast<double>(tri_vertices.size());
-  grid_h_ = std::max({mean_edge, 2.0 * typical_cutoff, 1e-9});
+  // Cells of a few cutoffs: a grain then meets only the triangles near it (a drum's long side
+  // triangles in cells of their own length put ~40 in every query). An eighth of the mean
+  // edge bounds how many cells one large triangle is listed in.
+  grid_h_ = std::max({0.125 * mean_edge, 2.0 * typical_cutoff, 1e-9});
   const Vec3 extent = hi - lo;
   while ((extent / grid_h_).prod() > 4e6) grid_h_ *= 1.26;
   grid_lo_ = lo;

@@ -34,10 +34,11 @@ std::string vec_text(const Vec3& v) {
   return o.str();
 }
 
-// How deep grain i cuts into wall w (<= 0 when clear), with the grain's true shape.
-double wall_overlap(const dem::Particles& p, std::size_t i, const dem::Wall& w) {
+// How deep grain i cuts into wall w (<= 0 when clear), with the grain's true shape; c: the
+// clearance of its centre, wall_clearance(w, x_i, 2 r) (for a closed mesh that takes a ray test
+// against every triangle, so it is computed once).
+double wall_overlap(const dem::Particles& p, std::size_t i, const dem::Wall& w, double c) {
   const double r = p.props.bound_radius[i];
-  const double c = dem::wall_clearance(w, p.state.x[i], 2 * r);
   if (p.props.shape[i] == dem::ShapeKind::Sphere || c >= r || w.kind == dem::WallKind::Mesh) return r - c;
   const dem::SqBody b = dem::superquadric_body(p, i);
   dem::ContactGeometry g;
@@ -63,7 +64,7 @@ void check_inside(const Scenario& s, const dem::Particles& p, const std::vector<
     const double r = p.props.bound_radius[i];
     for (const dem::Wall& w : walls) {
       const double centre = dem::wall_clearance(w, p.state.x[i], 2 * r);
-      const double overlap = wall_overlap(p, i, w);
+      const double overlap = wall_overlap(p, i, w, centre);
       if (centre >= 0 && overlap <= tolerance * r) continue;
       std::ostringstream o;
       o << s.file << ": " << what << " " << p.props.id[i] << " at " << vec_text(p.state.x[i]) << " m "

@@ -108,37 +108,26 @@ double kick_drift_spheres(ParticleState& st, const SphereBlock& b, std::size_t f
 
 // A sphere's orientation never feeds back into its dynamics; it is tracked for output only, so
 // the cheaper first-order update q += h (0, omega) q, renormalised, is enough (omega: the
-// angular velocity after the opening kick).
-void turn_sphere(Quat& q, const Vec3& omega, double h) {
-  const Vec3 w = h * omega;
-  const Quat q0 = q;
-  const Eigen::Vector4d q1 = q0.coeffs() + Eigen::Vector4d(q0.w() * w.x() + w.y() * q0.z() - w.z() * q0.y(),
-                                                           q0.w() * w.y() + w.z() * q0.x() - w.x() * q0.z(),
-                                                           q0.w() * w.z() + w.x() * q0.y() - w.y() * q0.x(),
-                                                           -w.dot(q0.vec()));
+// angular velocity after the opening kick). q: the coefficients (x, y, z, w), omega: three.
+inline void turn_sphere(double* __restrict q, const double* __restrict omega, double h) {
+  const double wx = h * omega[0], wy = h * omega[1], wz = h * omega[2];
+  const double x = q[0], y = q[1], z = q[2], w = q[3];
+  const double x1 = x + (w * wx + wy * z - wz * y), y1 = y + (w * wy + wz * x - wx * z);
+  const double z1 = z + (w * wz + wx * y - wy * x), w1 = w - (wx * x + wy * y + wz * z);
   // |q1|^2 = 1 + e with e ~ |h omega|^2, tiny: 1/sqrt(1 + e) by its series, exact to round-off
   // below 1e-5 and far cheaper than a square root and a division.
-  const double e = q1.squaredNorm() - 1.0;
+  const double e = (x1 * x1 + y1 * y1 + z1 * z1 + w1 * w1) - 1.0;
   const double scale = std::abs(e) < 1e-5 ? 1.0 - e * (0.5 - 0.375 * e) : 1.0 / std::sqrt(1.0 + e);
-  q.coeffs() = scale * q1;
+  q[0] = scale * x1, q[1] = scale * y1, q[2] = scale * z1, q[3] = scale * w1;
 }
 
-// turn_sphere for the block of four spheres from `first`, in lanes: a quaternion is four
-// consecutive doubles (x, y, z, w), an angular velocity three.
+// turn_sphere for the block of four spheres from `first`, in lanes.
 void turn_spheres(ParticleState& st, std::size_t first, double h) {
   static_assert(sizeof(Quat) == 4 * sizeof(double) && sizeof(Vec3) == 3 * sizeof(double));
   double* __restrict q = st.q[first].coeffs().data();
   const double* __restrict omega = st.omega[first].data();
 #pragma omp simd
-  for (int k = 0; k < 4; ++k) {
-    const double wx = h * omega[3 * k], wy = h * omega[3 * k + 1], wz = h * omega[3 * k + 2];
-    const double x = q[4 * k], y = q[4 * k + 1], z = q[4 * k + 2], w = q[4 * k + 3];
-    const double x1 = x + (w * wx + wy * z - wz * y), y1 = y + (w * wy + wz * x - wx * z);
-    const double z1 = z + (w * wz + wx * y - wy * x), w1 = w - (wx * x + wy * y + wz * z);
-    const double e = (x1 * x1 + y1 * y1 + z1 * z1 + w1 * w1) - 1.0;
-    const double scale = std::abs(e) < 1e-5 ? 1.0 - e * (0.5 - 0.375 * e) : 1.0 / std::sqrt(1.0 + e);
-    q[4 * k] = scale * x1, q[4 * k + 1] = scale * y1, q[4 * k + 2] = scale * z1, q[4 * k + 3] = scale * w1;
-  }
+  for (int k = 0; k < 4; ++k) turn_sphere(q + 4 * k, omega + 3 * k, h);
 }
 
 }  // namespace
@@ -176,7 +165,7 @@ double kick_drift(Particles& p, double dt) {
       vmax2 = std::max(vmax2, s.v[i].squaredNorm());
       if (!isotropic(pr, i)) continue;
       s.omega[i] += h * pr.inv_inertia[i].x() * s.torque[i];
-      turn_sphere(s.q[i], s.omega[i], h);
+      turn_sphere(s.q[i].coeffs().data(), s.omega[i].data(), h);
       s.omega_end[i] = s.omega[i] + h * pr.inv_inertia[i].x() * s.torque[i];
     }
     if (members == 0) continue;

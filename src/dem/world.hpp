@@ -104,7 +104,7 @@ class World {
   void wall_contacts_of(std::size_t i, double dt_history, Vec3& f, Vec3& torque,
                         std::vector<Vec3>& wall_force, std::vector<Vec3>& wall_torque);
   void compute_forces(double dt_history);
-  void mark_active_pairs();  // pair_active_ from pair_history_ (after a rebuild or a restore)
+  void mark_active_pairs();  // pair_active_ from pair_history_, after a restore (a rebuild sets it as it carries histories over)
 
   Particles particles_;
   std::vector<Wall> walls_;

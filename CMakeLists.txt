@@ -11,6 +11,9 @@ endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=native -DNDEBUG")
 set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O3 -march=native -g -DNDEBUG")
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wno-unknown-pragmas -Wno-maybe-uninitialized)  # GCC 12 false positives inside Eigen
+# Nothing reads errno after a math call; without this GCC keeps every square root a scalar call
+# (to set errno on a negative argument) and will not vectorise a loop that has one.
+add_compile_options(-fno-math-errno)
 
 # Every dependency is a Debian package (scripts/install_deps.sh installs them).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -5,17 +5,19 @@
 //
 // A bed of spheres goes in two passes per slab range: first every candidate's distance, which
 // lists without a branch the pairs that touch or have just come apart (known from one activity
-// byte per candidate, not from its 40-byte history); then the forces of that list, fetching the
-// histories ahead. In the rotating drum 93 % of the candidates are apart (about 14 600 of
-// 215 000 touch in a step), so the first pass no longer streams their histories. The pairs and
-// their order are those of one pass: built with -ffp-contract=off the results equal the one-pass
-// loop's to the bit (with contraction, the compiler fuses multiply-adds differently).
+// byte per candidate, not from its 40-byte history); then the forces of that list, eight pairs
+// at a time in SIMD lanes (sphere_pair_lanes.hpp), fetching the histories ahead, and added to
+// the grains in list order. In the rotating drum 93 % of the candidates are apart (about 15 000
+// of 215 000 touch in a step), so the first pass no longer streams their histories. The pairs
+// and the order of every sum are those of a one-pass loop; the lanes' arithmetic equals the
+// scalar contact law's up to the compiler's fusing of multiply-adds.
 #include <algorithm>
 #include <cstdint>
 #include <vector>
 
 #include "dem/contact_force.hpp"
 #include "dem/sphere_geometry.hpp"
+#include "dem/sphere_pair_lanes.hpp"
 #include "dem/superquadric_contact.hpp"
 #include "dem/world.hpp"
 
@@ -44,6 +46,26 @@ constexpr std::size_t kPrefetchAhead = 8;
 struct PairRef {
   std::int32_t i, k;  // grain i and its list entry k
 };
+
+// Pair (i, j) with history h into lane l.
+void load_lane(SpherePairLanes& p, int l, const ParticleState& s, const ParticleProperties& pr,
+               std::int32_t i, std::int32_t j, const ContactHistory& h) {
+  for (int d = 0; d < 3; ++d) {
+    p.xi[d][l] = s.x[i][d], p.xj[d][l] = s.x[j][d];
+    p.vi[d][l] = s.v[i][d], p.wi[d][l] = s.omega[i][d];
+    p.vj[d][l] = s.v[j][d], p.wj[d][l] = s.omega[j][d];
+    p.vi_end[d][l] = s.v_end[i][d], p.wi_end[d][l] = s.omega_end[i][d];
+    p.vj_end[d][l] = s.v_end[j][d], p.wj_end[d][l] = s.omega_end[j][d];
+    p.spring[d][l] = h.xi[d];
+  }
+  p.ri[l] = pr.bound_radius[i], p.rj[l] = pr.bound_radius[j];
+  p.inv_mi[l] = pr.inv_mass[i], p.inv_mj[l] = pr.inv_mass[j];
+  p.damping[l] = h.damping;
+}
+
+Vec3 lane_vec(const double (&lanes)[3][kSpherePairLanes], int l) {
+  return Vec3(lanes[0][l], lanes[1][l], lanes[2][l]);
+}
 
 }  // namespace
 
@@ -121,21 +143,54 @@ void World::compute_pair_contacts(double dt_history) {
         count += keep;
       }
     }
-    for (std::size_t e = 0; e < count;) {
-      const std::int32_t i = live[e].i;
-      const GrainI gi(s, pr, i);
-      GrainSums sum;
-      for (; e < count && live[e].i == i; ++e) {
+    // Then the live pairs' forces, kSpherePairLanes at a time, added to the grains in list order.
+    static thread_local SpherePairLanes lanes;
+    std::int32_t current = count > 0 ? live[0].i : 0;
+    GrainSums sum;
+    for (std::size_t e0 = 0; e0 < count; e0 += kSpherePairLanes) {
+      const int m = static_cast<int>(std::min<std::size_t>(kSpherePairLanes, count - e0));
+      for (int l = 0; l < m; ++l) {
+        const std::size_t e = e0 + l;
         // The histories of the live pairs are scattered through the list: fetch ahead.
         if (e + kPrefetchAhead < count) __builtin_prefetch(&pair_history_[live[e + kPrefetchAhead].k]);
-        const std::int32_t k = live[e].k, j = nlist_.partner[k];
-        ContactGeometry g;
-        const bool touching = sphere_sphere(gi.x, gi.r, s.x[j], pr.bound_radius[j], g);
-        resolve(gi, sum, k, j, touching, g);
-        pair_active_[k] = touching ? PairActivity::Active : PairActivity::Apart;
+        load_lane(lanes, l, s, pr, live[e].i, nlist_.partner[live[e].k], pair_history_[live[e].k]);
       }
-      add_sums(i, sum);
+      solve_sphere_pairs(law, dt_history, lanes);
+      for (int l = 0; l < m; ++l) {
+        const std::int32_t i = live[e0 + l].i, k = live[e0 + l].k, j = nlist_.partner[k];
+        if (i != current) {
+          add_sums(current, sum);
+          sum = GrainSums{}, current = i;
+        }
+        ContactHistory& hist = pair_history_[k];
+        if (!lanes.touching[l]) {
+          if (activity_of(hist) == PairActivity::Active) {
+            // A contact that has just opened releases its tangential spring: that energy is lost.
+            sum.e_sliding += lanes.released[l];
+            diss[kSlidingPP][j] += lanes.released[l];
+            hist = ContactHistory{};
+          }
+          pair_active_[k] = PairActivity::Apart;
+          continue;
+        }
+        const Vec3 force = lane_vec(lanes.force, l);
+        hist.xi = lane_vec(lanes.spring, l);
+        hist.overlap = lanes.overlap[l];
+        hist.damping = lanes.damping[l];
+        sum.f += force;
+        sum.torque += lane_vec(lanes.torque_i, l);
+        s.f[j] -= force;
+        s.torque[j] -= lane_vec(lanes.torque_j, l);
+        // Each pair's loss is shared equally by its two grains.
+        const double e_n = 0.5 * lanes.e_normal[l], e_t = 0.5 * lanes.e_tangential[l], e_s = 0.5 * lanes.e_sliding[l];
+        sum.e_normal += e_n, sum.e_tangential += e_t, sum.e_sliding += e_s;
+        diss[kNormalDashpotPP][j] += e_n;
+        diss[kTangentialDashpotPP][j] += e_t;
+        diss[kSlidingPP][j] += e_s;
+        pair_active_[k] = PairActivity::Active;
+      }
     }
+    if (count > 0) add_sums(current, sum);
   };
 
   // Any shapes, grains [first, end): one pass. (failures: the calling thread's count.)

@@ -1,0 +1,138 @@
+// The sphere pair loop solves its touching pairs in SIMD lanes (sphere_pair_lanes.hpp). Every
+// lane must give what sphere_sphere() + contact_force() give for the same pair: the force, both
+// torques, the three losses and the history kept, over sticking and sliding contacts, fresh and
+// old ones, the clipped law and frictionless and very rough grains. The lanes do the same
+// arithmetic with selects instead of branches; only the compiler's fusing of multiply-adds may
+// differ, so the tolerance is a few ulps of each quantity's scale.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <random>
+
+#include "dem/contact_force.hpp"
+#include "dem/sphere_geometry.hpp"
+#include "dem/sphere_pair_lanes.hpp"
+
+using namespace drumroll;
+using namespace drumroll::dem;
+
+namespace {
+
+struct Grain {
+  Vec3 x, v, w, v_end, w_end;
+  double r, inv_m;
+};
+
+struct Expected {
+  bool touching = false;
+  Vec3 force = Vec3::Zero(), torque_i = Vec3::Zero(), torque_j = Vec3::Zero(), spring = Vec3::Zero();
+  double e_normal = 0, e_tangential = 0, e_sliding = 0, overlap = 0, damping = 0, released = 0;
+  bool sliding = false;
+};
+
+// What the scalar path (the one walls and super-quadrics use) gives for pair (a, b).
+Expected scalar_pair(const ContactLaw& law, double dt, const Grain& a, const Grain& b, Vec3 spring,
+                     double damping) {
+  Expected out;
+  out.released = tangential_elastic_energy(law, spring);
+  ContactGeometry g;
+  out.touching = sphere_sphere(a.x, a.r, b.x, b.r, g);
+  if (!out.touching) return out;
+  const Vec3 arm_i = g.point - a.x, arm_j = g.point - b.x;
+  const Vec3 v_half = a.v + a.w.cross(arm_i) - b.v - b.w.cross(arm_j);
+  const Vec3 v_end = a.v_end + a.w_end.cross(arm_i) - b.v_end - b.w_end.cross(arm_j);
+  if (damping == 0.0) damping = normal_damping(law, 1.0 / (a.inv_m + b.inv_m));
+  const ContactResult c = contact_force(law, g, v_half, v_end, damping, dt, spring);
+  out.force = c.force;
+  out.torque_i = arm_i.cross(c.force), out.torque_j = arm_j.cross(c.force);
+  out.e_normal = c.e_normal, out.e_tangential = c.e_tangential, out.e_sliding = c.e_sliding;
+  out.spring = spring, out.overlap = g.overlap, out.damping = damping;
+  out.sliding = c.e_sliding != 0.0;
+  return out;
+}
+
+void put(double (&lane)[3][kSpherePairLanes], int l, const Vec3& v) {
+  for (int d = 0; d < 3; ++d) lane[d][l] = v[d];
+}
+Vec3 get(const double (&lane)[3][kSpherePairLanes], int l) {
+  return Vec3(lane[0][l], lane[1][l], lane[2][l]);
+}
+
+}  // namespace
+
+TEST_CASE("Sphere pairs in lanes match the scalar contact law", "[dem]") {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  auto vec = [&](double scale) -> Vec3 { return Vec3(u(rng), u(rng), u(rng)) * scale; };
+  const double r = 0.6e-3, dt = 5e-6;
+
+  ContactLaw base;
+  base.damping_ratio = damping_ratio_for_restitution(base.restitution);
+  ContactLaw clipped = base, frictionless = base, rough = base;
+  clipped.clip_attractive = true;
+  clipped.damping_ratio = 1.2;  // strong enough that the clip is reached
+  frictionless.friction = 0.0;
+  rough.friction = 2.0;
+
+  int touching = 0, sliding = 0, sticking = 0, apart = 0, clipped_steps = 0;
+  for (const ContactLaw* law : {&base, &clipped, &frictionless, &rough}) {
+    for (int round = 0; round < 200; ++round) {
+      SpherePairLanes lanes;
+      Grain a[kSpherePairLanes], b[kSpherePairLanes];
+      Vec3 spring[kSpherePairLanes];
+      double damping[kSpherePairLanes];
+      for (int l = 0; l < kSpherePairLanes; ++l) {
+        a[l] = {vec(0.05), vec(0.5), vec(500.0), vec(0.5), vec(500.0), r * (1.0 + 0.5 * u(rng)), 1.0 / 1.45e-6};
+        b[l] = a[l];
+        b[l].v = vec(0.5), b[l].w = vec(500.0), b[l].v_end = vec(0.5), b[l].w_end = vec(500.0);
+        b[l].r = r * (1.0 + 0.5 * u(rng)), b[l].inv_m = 1.0 / (2e-6 * (1.5 + u(rng)));
+        // Centre distance from 0.97 to 1.03 of the radii's sum: most pairs overlap by up to 3 %.
+        const double gap = (a[l].r + b[l].r) * (0.995 + 0.035 * u(rng));
+        b[l].x = a[l].x - vec(1.0).normalized() * gap;
+        // Springs: none (a fresh contact), small (sticking) or beyond the Coulomb cap (sliding).
+        const int kind = round % 3;
+        spring[l] = kind == 0 ? Vec3(Vec3::Zero()) : vec(kind == 1 ? 1e-7 : 1e-4);
+        damping[l] = (round % 2 == 0) ? 0.0 : normal_damping(*law, 1.0 / (a[l].inv_m + b[l].inv_m));
+        put(lanes.xi, l, a[l].x), put(lanes.xj, l, b[l].x);
+        put(lanes.vi, l, a[l].v), put(lanes.wi, l, a[l].w), put(lanes.vj, l, b[l].v), put(lanes.wj, l, b[l].w);
+        put(lanes.vi_end, l, a[l].v_end), put(lanes.wi_end, l, a[l].w_end);
+        put(lanes.vj_end, l, b[l].v_end), put(lanes.wj_end, l, b[l].w_end);
+        lanes.ri[l] = a[l].r, lanes.rj[l] = b[l].r, lanes.inv_mi[l] = a[l].inv_m, lanes.inv_mj[l] = b[l].inv_m;
+        put(lanes.spring, l, spring[l]);
+        lanes.damping[l] = damping[l];
+      }
+      solve_sphere_pairs(*law, dt, lanes);
+      for (int l = 0; l < kSpherePairLanes; ++l) {
+        const Expected e = scalar_pair(*law, dt, a[l], b[l], spring[l], damping[l]);
+        REQUIRE((lanes.touching[l] != 0) == e.touching);
+        if (!e.touching) {
+          ++apart;
+          CHECK(lanes.released[l] == Approx(e.released).epsilon(1e-13).margin(1e-30));
+          continue;
+        }
+        ++touching;
+        (e.sliding ? sliding : sticking) += 1;
+        const Vec3 normal = (a[l].x - b[l].x).normalized();
+        // Scales: the elastic normal force (a clipped contact's force can round to zero on one
+        // path and not the other), its lever arm, and the work it does over a step.
+        const double f_scale = std::max(e.force.norm(), law->k_n * e.overlap);
+        clipped_steps += law->clip_attractive && std::abs(e.force.dot(normal)) <= 1e-12 * f_scale;
+        const double t_scale = f_scale * 2 * r, e_scale = f_scale * 1e-5;
+        CHECK((get(lanes.force, l) - e.force).norm() <= 1e-12 * f_scale);
+        CHECK((get(lanes.torque_i, l) - e.torque_i).norm() <= 1e-12 * t_scale);
+        CHECK((get(lanes.torque_j, l) - e.torque_j).norm() <= 1e-12 * t_scale);
+        CHECK((get(lanes.spring, l) - e.spring).norm() <= 1e-12 * (e.spring.norm() + spring[l].norm() + e.overlap));
+        CHECK(std::abs(lanes.e_normal[l] - e.e_normal) <= 1e-12 * e_scale + 1e-12 * std::abs(e.e_normal));
+        CHECK(std::abs(lanes.e_tangential[l] - e.e_tangential) <= 1e-12 * e_scale + 1e-12 * std::abs(e.e_tangential));
+        CHECK(std::abs(lanes.e_sliding[l] - e.e_sliding) <= 1e-10 * e_scale + 1e-10 * std::abs(e.e_sliding));
+        CHECK(lanes.overlap[l] == Approx(e.overlap).epsilon(1e-12));
+        CHECK(lanes.damping[l] == Approx(e.damping).epsilon(1e-14));
+      }
+    }
+  }
+  // The random pairs must have exercised every branch the lanes replace.
+  CHECK(apart > 100);
+  CHECK(sliding > 500);
+  CHECK(sticking > 500);
+  CHECK(touching > 3000);
+  CHECK(clipped_steps > 50);
+}

@@ -11,6 +11,8 @@
 // of 215 000 touch in a step), so the first pass no longer streams their histories. The pairs
 // and the order of every sum are those of a one-pass loop; the lanes' arithmetic equals the
 // scalar contact law's up to the compiler's fusing of multiply-adds.
+#include <omp.h>
+
 #include <algorithm>
 #include <cstdint>
 #include <vector>
@@ -239,19 +241,40 @@ void World::compute_pair_contacts(double dt_history) {
   const std::int64_t slabs = static_cast<std::int64_t>(nlist_.slab_start.size()) - 1;
   const std::int64_t run = std::clamp<std::int64_t>(slabs / 16, 2, 8);
   const std::int64_t runs = (slabs + run - 1) / run;
-  std::int64_t failures = 0;
-  for (int phase = 0; phase < 2; ++phase) {
-#pragma omp parallel for schedule(dynamic, 1) reduction(+ : failures)
-    for (std::int64_t r = 0; r < runs; ++r) {
-      // The final run has no next run to write into: all of it goes in the first phase.
-      const bool final_run = r == runs - 1;
-      const std::int64_t last = std::min(slabs, (r + 1) * run) - 1;
-      const std::int64_t first_slab = phase == 0 ? r * run : (final_run ? last + 1 : last);
-      const std::int64_t end_slab = (phase == 0 && !final_run) ? last : last + 1;
-      const std::int64_t first = nlist_.slab_start[first_slab], end = nlist_.slab_start[end_slab];
-      if (only_spheres) sphere_range(first, end);
-      else mixed_range(first, end, failures);
+  auto evaluate_run = [&](std::int64_t r, int phase, std::int64_t& failures) {
+    // The final run has no next run to write into: all of it goes in the first phase.
+    const bool final_run = r == runs - 1;
+    const std::int64_t last = std::min(slabs, (r + 1) * run) - 1;
+    const std::int64_t first_slab = phase == 0 ? r * run : (final_run ? last + 1 : last);
+    const std::int64_t end_slab = (phase == 0 && !final_run) ? last : last + 1;
+    const std::int64_t first = nlist_.slab_start[first_slab], end = nlist_.slab_start[end_slab];
+    if (only_spheres) sphere_range(first, end);
+    else mixed_range(first, end, failures);
+  };
+  // Each thread takes one block of consecutive runs, the blocks holding about equal numbers of
+  // candidates, rather than runs handed out as threads come free: its runs are then the grains
+  // the integrator's static split gives the same thread, which stay in that core's cache (with
+  // runs handed out dynamically the integration took 1.4 s instead of 1.0 s, 2000 drum steps).
+  auto first_entry_of_run = [&](std::int64_t r) { return nlist_.start[nlist_.slab_start[std::min(slabs, r * run)]]; };
+  auto first_run_of_thread = [&](int t, int threads) {
+    if (t == threads) return runs;
+    const std::int64_t target = static_cast<std::int64_t>(nlist_.entries()) * t / threads;
+    std::int64_t lo = 0, hi = runs;  // the first run whose candidates start at or past target
+    while (lo < hi) {
+      const std::int64_t mid = (lo + hi) / 2;
+      if (first_entry_of_run(mid) < target) lo = mid + 1;
+      else hi = mid;
     }
+    return lo;
+  };
+  std::int64_t failures = 0;
+#pragma omp parallel reduction(+ : failures)
+  {
+    const int t = omp_get_thread_num(), threads = omp_get_num_threads();
+    const std::int64_t r0 = first_run_of_thread(t, threads), r1 = first_run_of_thread(t + 1, threads);
+    for (std::int64_t r = r0; r < r1; ++r) evaluate_run(r, 0, failures);
+#pragma omp barrier
+    for (std::int64_t r = r0; r < r1; ++r) evaluate_run(r, 1, failures);
   }
   sq_failures_ += failures;
 }

@@ -4,7 +4,12 @@
 # 20 rad/s, timed over 10 000 steps after the bed has settled. drumroll with its analytic
 # cylinder and with the same triangle mesh LIGGGHTS uses; LIGGGHTS 3.8 (Debian package
 # `liggghts`) serial and with `mpirun -np 2`, from ../shared/peers/liggghts_drum.
+# This VM's speed swings by up to 2x from one spell to the next, and LIGGGHTS and drumroll are
+# hit differently, so the 2-core comparison goes in ROUNDS rounds (default 3), each running
+# drumroll (analytic, mesh) and LIGGGHTS with 2 ranks back to back; the ratios are per round,
+# and their median is the result. Serial runs go once. About 12 minutes with ROUNDS=3.
 #   bash bench/drum_throughput.sh            # everything
+#   ROUNDS=1 bash bench/drum_throughput.sh
 #   SKIP_LIGGGHTS=1 bash bench/drum_throughput.sh
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -26,37 +31,50 @@ s = json.load(open(sys.argv[1]))
 if s['particles'] != 50000: sys.exit('%s: %d grains, not 50000: delete build/bench/drum_settled.h5 and rerun' % (sys.argv[1], s['particles']))
 print('%.4g' % s['particle_steps_per_second'])" "$1/summary.json"; }
 rotating='angular_velocity=[0,0,20.0]'
-declare -A result
-for threads in 1 2; do
-  ./build/drumroll run scenarios/bench_drum.toml --quiet --threads $threads --out $out/drum_analytic_$threads \
-    --set particles.from="\"$out/drum_settled.h5\"" \
-    --set "wall=[{type=\"cylinder\", name=\"drum\", axis=[0,0,1], radius=0.0375, length=0.2, $rotating}]"
-  result[analytic_$threads]=$(pss $out/drum_analytic_$threads)
-  ./build/drumroll run scenarios/bench_drum.toml --quiet --threads $threads --out $out/drum_mesh_$threads \
-    --set particles.from="\"$out/drum_settled.h5\"" \
-    --set "wall=[{type=\"mesh\", name=\"drum\", file=\"$out/cyl.stl\", $rotating}]"
-  result[mesh_$threads]=$(pss $out/drum_mesh_$threads)
-done
+drum() {  # variant threads tag
+  local wall
+  if [ $1 = analytic ]; then wall="wall=[{type=\"cylinder\", name=\"drum\", axis=[0,0,1], radius=0.0375, length=0.2, $rotating}]"
+  else wall="wall=[{type=\"mesh\", name=\"drum\", file=\"$out/cyl.stl\", $rotating}]"; fi
+  ./build/drumroll run scenarios/bench_drum.toml --quiet --threads $2 --out $out/drum_$3 \
+    --set particles.from="\"$out/drum_settled.h5\"" --set "$wall"
+  pss $out/drum_$3
+}
 if [ -z "${SKIP_LIGGGHTS:-}" ]; then
   command -v liggghts >/dev/null || { echo "installing liggghts" >&2; apt-get install -y -qq liggghts openmpi-bin >/dev/null; }
   rm -rf $out/liggghts && cp -r $peer $out/liggghts && cp $out/cyl.stl $out/liggghts/
-  (cd $out/liggghts && bash run_bench.sh >/dev/null 2>&1 || true)
-  lt() { awk '/Loop time of/ {t=$4} END {print t}' "$1"; }
-  # The last "Loop time" line of each log is the timed rotating phase.
-  for run in serial mpi2; do
-    t=$(lt $out/liggghts/out.$run)
-    result[liggghts_$run]=$(/usr/bin/python3 -c "print('%.4g' % (10000*50000/float('$t')))" 2>/dev/null || echo nan)
-  done
 fi
-printf "\n%-34s %16s\n" "code / variant" "particle-steps/s"
-printf "%-34s %16s\n" "drumroll analytic cylinder, 1 thread" "${result[analytic_1]}"
-printf "%-34s %16s\n" "drumroll analytic cylinder, 2 threads" "${result[analytic_2]}"
-printf "%-34s %16s\n" "drumroll triangle mesh, 1 thread" "${result[mesh_1]}"
-printf "%-34s %16s\n" "drumroll triangle mesh, 2 threads" "${result[mesh_2]}"
-if [ -n "${result[liggghts_serial]:-}" ]; then
-  printf "%-34s %16s\n" "LIGGGHTS mesh, serial" "${result[liggghts_serial]}"
-  printf "%-34s %16s\n" "LIGGGHTS mesh, mpirun -np 2" "${result[liggghts_mpi2]}"
-  /usr/bin/python3 -c "
-a2, m2, l2 = float('${result[analytic_2]}'), float('${result[mesh_2]}'), float('${result[liggghts_mpi2]}')
-print('ratio drumroll / LIGGGHTS on 2 cores: mesh %.2f, analytic %.2f' % (m2 / l2, a2 / l2))"
+liggghts_run() {  # serial|mpi2 tag: the input's own settling, then 10 000 timed steps
+  local launch="liggghts"
+  [ $1 = mpi2 ] && launch="mpirun --allow-run-as-root --oversubscribe -np 2 liggghts"
+  (cd $out/liggghts && $launch -in in.drum -var N 50000 -var YTOP -0.018 -var NSETTLE 10000 -var NSTEP 10000 \
+     -var PERIOD 0.314159 -echo none -log log.$2 > out.$2 2>&1 || true)
+  # The last "Loop time" line of the log is the timed rotating phase.
+  local t=$(awk '/Loop time of/ {t=$4} END {print t}' $out/liggghts/out.$2)
+  /usr/bin/python3 -c "print('%.4g' % (10000*50000/float('$t')))" 2>/dev/null || echo nan
+}
+rounds=${ROUNDS:-3}
+a1=$(drum analytic 1 analytic_1); m1=$(drum mesh 1 mesh_1)
+[ -z "${SKIP_LIGGGHTS:-}" ] && ls=$(liggghts_run serial serial)
+printf "\n%-40s %16s\n" "serial" "particle-steps/s"
+printf "%-40s %16s\n" "drumroll analytic cylinder, 1 thread" "$a1" "drumroll triangle mesh, 1 thread" "$m1"
+[ -z "${SKIP_LIGGGHTS:-}" ] && printf "%-40s %16s\n" "LIGGGHTS mesh, serial" "$ls" && \
+  /usr/bin/python3 -c "print('ratio drumroll / LIGGGHTS serial: mesh %.2f, analytic %.2f' % ($m1 / $ls, $a1 / $ls))"
+ratios=()
+printf "\n%-6s %16s %16s %16s %10s %10s\n" "round" "analytic 2 thr" "mesh 2 thr" "LIGGGHTS -np 2" "analytic" "mesh"
+for r in $(seq 1 $rounds); do
+  a2=$(drum analytic 2 analytic_2_$r); m2=$(drum mesh 2 mesh_2_$r)
+  if [ -z "${SKIP_LIGGGHTS:-}" ]; then
+    l2=$(liggghts_run mpi2 mpi2_$r)
+    ra=$(/usr/bin/python3 -c "print('%.2f' % ($a2 / $l2))"); rm=$(/usr/bin/python3 -c "print('%.2f' % ($m2 / $l2))")
+    ratios+=("$ra $rm")
+  else l2=-; ra=-; rm=-; fi
+  printf "%-6s %16s %16s %16s %10s %10s\n" $r $a2 $m2 $l2 $ra $rm
+done
+if [ ${#ratios[@]} -gt 0 ]; then
+  printf "%s\n" "${ratios[@]}" | /usr/bin/python3 -c "
+import sys, statistics
+rows = [tuple(map(float, l.split())) for l in sys.stdin if l.strip()]
+print('ratio drumroll / LIGGGHTS on 2 cores, median of %d rounds: analytic %.2f (%.2f-%.2f), mesh %.2f (%.2f-%.2f)' % (
+    len(rows), statistics.median(r[0] for r in rows), min(r[0] for r in rows), max(r[0] for r in rows),
+    statistics.median(r[1] for r in rows), min(r[1] for r in rows), max(r[1] for r in rows)))"
 fi

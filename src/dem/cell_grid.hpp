@@ -24,6 +24,9 @@ class CellGrid {
     const int c[3] = {cx, cy, cz};
     return (c[order_[2]] * dims_[order_[1]] + c[order_[1]]) * dims_[order_[0]] + c[order_[0]];
   }
+  // The k-th axis from fastest to slowest in the cell numbering: cells along axis(0) with the
+  // other two coordinates fixed have consecutive indices.
+  int axis(int k) const { return order_[k]; }
   // Layer of a cell coordinate along the major (longest) axis, and the number of layers.
   int layer(const Eigen::Vector3i& c) const { return c[order_[2]]; }
   int layers() const { return dims_[order_[2]]; }

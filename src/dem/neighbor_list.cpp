@@ -34,7 +34,7 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
   }
   slab_start.push_back(n);
   // Sorted by this grid's cells (as World keeps them), every grain of a lower-numbered cell has
-  // a lower index: those cells hold no partner j > i and are not visited.
+  // a lower index: the scan of each row of cells starts past i.
   bool cell_ordered = true;
   for (std::int32_t s = 0; s < n && cell_ordered; ++s) cell_ordered = csorted[s] == s;
   std::vector<std::vector<std::int32_t>> local;
@@ -49,30 +49,43 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
       for (int k = 0; k <= nt; ++k) block_begin[k] = static_cast<std::int32_t>((std::int64_t(n) * k) / nt);
     }
     std::vector<std::int32_t>& out = local[t];
-    out.clear();
+    std::size_t used = 0;
+    const int a0 = grid_.axis(0), a1 = grid_.axis(1), a2 = grid_.axis(2);
     for (std::int32_t i = block_begin[t]; i < block_begin[t + 1]; ++i) {
       const Vec3 xi = x[i];
       const double ri = bound_radius[i];
       // Cells within reach of i: the pair cutoff is ri + rj + skin <= ri + rmax + skin.
       const int reach = static_cast<int>(std::ceil((ri + rmax + skin) / h));
       const Eigen::Vector3i c = grid_.coords_of(xi);
-      const int own_cell = grid_.index(c.x(), c.y(), c.z());
-      const std::size_t first = out.size();
-      for (int cz = std::max(0, c.z() - reach); cz <= std::min(dims.z() - 1, c.z() + reach); ++cz)
-        for (int cy = std::max(0, c.y() - reach); cy <= std::min(dims.y() - 1, c.y() + reach); ++cy)
-          for (int cx = std::max(0, c.x() - reach); cx <= std::min(dims.x() - 1, c.x() + reach); ++cx) {
-            const int cell = grid_.index(cx, cy, cz);
-            if (cell_ordered && cell < own_cell) continue;
-            for (std::int32_t s = cstart[cell]; s < cstart[cell + 1]; ++s) {
-              const std::int32_t j = csorted[s];
-              if (j <= i) continue;
-              const double cut = ri + bound_radius[j] + skin;
-              if ((x[j] - xi).squaredNorm() < cut * cut) out.push_back(j);
-            }
+      Eigen::Vector3i lo, hi, cell;
+      for (int k = 0; k < 3; ++k) lo[k] = std::max(0, c[k] - reach), hi[k] = std::min(dims[k] - 1, c[k] + reach);
+      const std::size_t first = used;
+      // Rows of cells along the fastest axis, in increasing cell order: each row's grains are
+      // one contiguous range of the sorted order. Sorted by cell, a grain's index is its place
+      // in that order, so rows before i hold no partner j > i and the partners come out in
+      // ascending order; otherwise they are sorted afterwards.
+      for (cell[a2] = lo[a2]; cell[a2] <= hi[a2]; ++cell[a2])
+        for (cell[a1] = lo[a1]; cell[a1] <= hi[a1]; ++cell[a1]) {
+          cell[a0] = lo[a0];
+          const int row_first = grid_.index(cell.x(), cell.y(), cell.z());
+          std::int32_t s0 = cstart[row_first];
+          const std::int32_t s1 = cstart[row_first + hi[a0] - lo[a0] + 1];
+          if (cell_ordered) s0 = std::max(s0, i + 1);
+          if (s0 >= s1) continue;
+          if (out.size() < used + static_cast<std::size_t>(s1 - s0)) out.resize(2 * (used + s1 - s0) + 4096);
+          std::int32_t* o = out.data();
+          for (std::int32_t s = s0; s < s1; ++s) {
+            const std::int32_t j = cell_ordered ? s : csorted[s];
+            const double cut = ri + bound_radius[j] + skin;
+            // Written always, kept if in reach: no branch on the distance.
+            o[used] = j;
+            used += (j > i) & ((x[j] - xi).squaredNorm() < cut * cut);
           }
-      std::sort(out.begin() + first, out.end());
-      start[i + 1] = static_cast<std::int32_t>(out.size() - first);
+        }
+      if (!cell_ordered) std::sort(out.begin() + first, out.begin() + used);
+      start[i + 1] = static_cast<std::int32_t>(used - first);
     }
+    out.resize(used);
   }
   for (std::int32_t i = 0; i < n; ++i) start[i + 1] += start[i];
   partner.resize(start[n]);

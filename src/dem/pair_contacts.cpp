@@ -167,9 +167,11 @@ void World::compute_pair_contacts(double dt_history) {
         ContactHistory& hist = pair_history_[k];
         if (!lanes.touching[l]) {
           if (activity_of(hist) == PairActivity::Active) {
-            // A contact that has just opened releases its tangential spring: that energy is lost.
-            sum.e_sliding += lanes.released[l];
-            diss[kSlidingPP][j] += lanes.released[l];
+            // A contact that has just opened releases its tangential spring: that energy is
+            // lost, half of it by each grain.
+            const double released = 0.5 * lanes.released[l];
+            sum.e_sliding += released;
+            diss[kSlidingPP][j] += released;
             hist = ContactHistory{};
           }
           pair_active_[k] = PairActivity::Apart;

@@ -11,6 +11,7 @@
 #include "dem/contact_force.hpp"
 #include "dem/sphere_geometry.hpp"
 #include "dem/sphere_pair_lanes.hpp"
+#include "dem/world.hpp"
 
 using namespace drumroll;
 using namespace drumroll::dem;
@@ -135,4 +136,58 @@ TEST_CASE("Sphere pairs in lanes match the scalar contact law", "[dem]") {
   CHECK(sticking > 500);
   CHECK(touching > 3000);
   CHECK(clipped_steps > 50);
+}
+
+namespace {
+
+// A cloud of spheres in free space on a jittered lattice, a little wider than touching, with
+// random velocities: within a few hundred steps pairs collide, stick, slide and come apart.
+// With `with_superquadric` one super-quadric rests far from it, which sends the whole world
+// through the one-pass loop of mixed shapes (scalar contact law) instead of the sphere lanes.
+EnergyTotals collide_cloud(bool with_superquadric) {
+  const double r = 0.6e-3;
+  Particles p;
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int a = 0; a < 6; ++a)
+    for (int b = 0; b < 6; ++b)
+      for (int c = 0; c < 6; ++c) {
+        SphereSpec s;
+        s.radius = r * (1.0 + 0.1 * u(rng)), s.density = 1600;
+        s.position = Vec3(a, b, c) * 2.1 * r + Vec3(u(rng), u(rng), u(rng)) * 0.05 * r;
+        s.velocity = Vec3(u(rng), u(rng), u(rng)) * 0.2;
+        s.angular_velocity = Vec3(u(rng), u(rng), u(rng)) * 200.0;
+        p.add_sphere(s);
+      }
+  if (with_superquadric) {
+    SuperquadricSpec q;
+    q.half_axes = Vec3(0.8e-3, 0.6e-3, 0.5e-3), q.blockiness = 3, q.density = 1600;
+    q.position = Vec3(-0.02, 0, 0);  // 20 mm from the cloud: never within reach in 4 ms
+    p.add_superquadric(q);
+  }
+  ContactLaw law;
+  law.restitution = 0.99;  // little damping: contacts open with their springs loaded (released energy 3 % of sliding)
+  law.damping_ratio = damping_ratio_for_restitution(law.restitution);
+  WorldSettings ws;
+  ws.gravity = Vec3::Zero();
+  ws.dt = 5e-6;
+  World w(std::move(p), {}, law, law, ws);
+  w.initialize();
+  for (int k = 0; k < 800; ++k) w.step();
+  return w.energy();
+}
+
+}  // namespace
+
+TEST_CASE("A sphere bed loses the same energy through the lanes as through the scalar law", "[dem]") {
+  // The lanes' results reach the grains through the pair loop's own bookkeeping (the spring
+  // released when a contact opens, the halves of each loss): the two paths must agree channel by
+  // channel. They differ only by round-off, which the collisions amplify over the run.
+  const EnergyTotals lanes = collide_cloud(false), scalar = collide_cloud(true);
+  INFO("sliding " << lanes.dissipated[kSlidingPP] << " vs " << scalar.dissipated[kSlidingPP] << " J");
+  CHECK(scalar.dissipated[kSlidingPP] > 0.05 * scalar.dissipated_total());  // contacts slid and opened
+  for (int c : {kNormalDashpotPP, kTangentialDashpotPP, kSlidingPP})
+    CHECK(lanes.dissipated[c] == Approx(scalar.dissipated[c]).epsilon(1e-6));
+  CHECK(lanes.kinetic_translational == Approx(scalar.kinetic_translational).epsilon(1e-6));
+  CHECK(lanes.kinetic_rotational == Approx(scalar.kinetic_rotational).epsilon(1e-6));
 }

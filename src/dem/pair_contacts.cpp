@@ -89,36 +89,42 @@ void World::compute_pair_contacts(double dt_history) {
     if (has_superquadrics_) sq_bodies_[i] = superquadric_body(particles_, i);
   }
 
-  // Pair k = (i, j) with its geometry: the force, torques and losses of a touching pair, or the
-  // release of the tangential spring of one that has just come apart.
+  // What a pair's contact adds to its two grains (i's share into sum, j's into its arrays): the
+  // force on i, the torques arm x force about each centre (i receives +torque_i, j -torque_j),
+  // and the step's losses, shared equally. Both the scalar and the lane path go through these.
+  auto add_contact = [&](GrainSums& sum, std::int32_t j, const Vec3& force, const Vec3& torque_i,
+                         const Vec3& torque_j, double e_normal, double e_tangential, double e_sliding) {
+    sum.f += force;
+    sum.torque += torque_i;
+    s.f[j] -= force;
+    s.torque[j] -= torque_j;
+    sum.e_normal += 0.5 * e_normal, sum.e_tangential += 0.5 * e_tangential, sum.e_sliding += 0.5 * e_sliding;
+    diss[kNormalDashpotPP][j] += 0.5 * e_normal;
+    diss[kTangentialDashpotPP][j] += 0.5 * e_tangential;
+    diss[kSlidingPP][j] += 0.5 * e_sliding;
+  };
+  // A pair found apart: if its contact has just opened, the tangential spring it leaves is lost
+  // (half by each grain) and its history cleared.
+  auto release_if_open = [&](GrainSums& sum, std::int32_t j, ContactHistory& hist) {
+    if (activity_of(hist) != PairActivity::Active) return;
+    const double released = 0.5 * tangential_elastic_energy(law, hist.xi);
+    sum.e_sliding += released;
+    diss[kSlidingPP][j] += released;
+    hist = ContactHistory{};
+  };
+
+  // Pair k = (i, j) with its geometry, by the scalar contact law.
   auto resolve = [&](const GrainI& gi, GrainSums& sum, std::int32_t k, std::int32_t j, bool touching,
                      const ContactGeometry& g) {
     ContactHistory& hist = pair_history_[k];
-    if (!touching) {
-      if (activity_of(hist) == PairActivity::Active) {
-        // A contact that has just opened releases its tangential spring: that energy is lost.
-        const double released = 0.5 * tangential_elastic_energy(law, hist.xi);
-        sum.e_sliding += released;
-        diss[kSlidingPP][j] += released;
-        hist = ContactHistory{};
-      }
-      return;
-    }
+    if (!touching) return release_if_open(sum, j, hist);
     const Vec3 arm_i = g.point - gi.x, arm_j = g.point - s.x[j];
     const Vec3 v_half = gi.v + gi.w.cross(arm_i) - s.v[j] - s.omega[j].cross(arm_j);
     const Vec3 v_end = gi.v_end + gi.w_end.cross(arm_i) - s.v_end[j] - s.omega_end[j].cross(arm_j);
     if (hist.damping == 0.0) hist.damping = normal_damping(law, 1.0 / (gi.inv_m + pr.inv_mass[j]));
     const ContactResult c = contact_force(law, g, v_half, v_end, hist.damping, dt_history, hist.xi);
     hist.overlap = g.overlap;
-    sum.f += c.force;
-    sum.torque += arm_i.cross(c.force);
-    s.f[j] -= c.force;
-    s.torque[j] -= arm_j.cross(c.force);
-    // Each pair's loss is shared equally by its two grains.
-    sum.e_normal += 0.5 * c.e_normal, sum.e_tangential += 0.5 * c.e_tangential, sum.e_sliding += 0.5 * c.e_sliding;
-    diss[kNormalDashpotPP][j] += 0.5 * c.e_normal;
-    diss[kTangentialDashpotPP][j] += 0.5 * c.e_tangential;
-    diss[kSlidingPP][j] += 0.5 * c.e_sliding;
+    add_contact(sum, j, c.force, arm_i.cross(c.force), arm_j.cross(c.force), c.e_normal, c.e_tangential, c.e_sliding);
   };
   auto add_sums = [&](std::int64_t i, const GrainSums& sum) {
     s.f[i] += sum.f;
@@ -166,31 +172,15 @@ void World::compute_pair_contacts(double dt_history) {
         }
         ContactHistory& hist = pair_history_[k];
         if (!lanes.touching[l]) {
-          if (activity_of(hist) == PairActivity::Active) {
-            // A contact that has just opened releases its tangential spring: that energy is
-            // lost, half of it by each grain.
-            const double released = 0.5 * lanes.released[l];
-            sum.e_sliding += released;
-            diss[kSlidingPP][j] += released;
-            hist = ContactHistory{};
-          }
+          release_if_open(sum, j, hist);
           pair_active_[k] = PairActivity::Apart;
           continue;
         }
-        const Vec3 force = lane_vec(lanes.force, l);
         hist.xi = lane_vec(lanes.spring, l);
         hist.overlap = lanes.overlap[l];
         hist.damping = lanes.damping[l];
-        sum.f += force;
-        sum.torque += lane_vec(lanes.torque_i, l);
-        s.f[j] -= force;
-        s.torque[j] -= lane_vec(lanes.torque_j, l);
-        // Each pair's loss is shared equally by its two grains.
-        const double e_n = 0.5 * lanes.e_normal[l], e_t = 0.5 * lanes.e_tangential[l], e_s = 0.5 * lanes.e_sliding[l];
-        sum.e_normal += e_n, sum.e_tangential += e_t, sum.e_sliding += e_s;
-        diss[kNormalDashpotPP][j] += e_n;
-        diss[kTangentialDashpotPP][j] += e_t;
-        diss[kSlidingPP][j] += e_s;
+        add_contact(sum, j, lane_vec(lanes.force, l), lane_vec(lanes.torque_i, l), lane_vec(lanes.torque_j, l),
+                    lanes.e_normal[l], lanes.e_tangential[l], lanes.e_sliding[l]);
         pair_active_[k] = PairActivity::Active;
       }
     }

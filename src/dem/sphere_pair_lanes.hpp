@@ -28,12 +28,11 @@ struct SpherePairLanes {
   double spring[3][W], damping[W];
   // Out: whether the spheres overlap; if so the force on i, the torques it exerts about each
   // centre (arm x force: i receives +torque_i, j receives -torque_j), the step's losses, and
-  // the history to keep (spring is updated in place, damping set). If not, released is the
-  // energy of the spring the contact leaves behind.
+  // the history to keep (spring is updated in place, damping set).
   std::int64_t touching[W];  // 1 if the spheres overlap, else 0 (a bool lane would stop the vectoriser)
   double force[3][W], torque_i[3][W], torque_j[3][W];
   double e_normal[W], e_tangential[W], e_sliding[W];
-  double overlap[W], released[W];
+  double overlap[W];
 };
 
 // All lanes of p (a fixed count vectorises; lanes the caller did not fill hold stale inputs and
@@ -119,7 +118,6 @@ inline void solve_sphere_pairs(const ContactLaw& law, double dt, SpherePairLanes
     p.torque_j[0][l] = ajy * fz - ajz * fy, p.torque_j[1][l] = ajz * fx - ajx * fz, p.torque_j[2][l] = ajx * fy - ajy * fx;
     p.e_normal[l] = e_normal, p.e_tangential[l] = e_tangential, p.e_sliding[l] = e_sliding;
     p.overlap[l] = overlap;
-    p.released[l] = 0.5 * k_t * before;
     p.damping[l] = c_n;
     p.spring[0][l] = sx, p.spring[1][l] = sy, p.spring[2][l] = sz;
   }

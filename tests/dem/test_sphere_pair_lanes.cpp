@@ -26,7 +26,7 @@ struct Grain {
 struct Expected {
   bool touching = false;
   Vec3 force = Vec3::Zero(), torque_i = Vec3::Zero(), torque_j = Vec3::Zero(), spring = Vec3::Zero();
-  double e_normal = 0, e_tangential = 0, e_sliding = 0, overlap = 0, damping = 0, released = 0;
+  double e_normal = 0, e_tangential = 0, e_sliding = 0, overlap = 0, damping = 0;
   bool sliding = false;
 };
 
@@ -34,7 +34,6 @@ struct Expected {
 Expected scalar_pair(const ContactLaw& law, double dt, const Grain& a, const Grain& b, Vec3 spring,
                      double damping) {
   Expected out;
-  out.released = tangential_elastic_energy(law, spring);
   ContactGeometry g;
   out.touching = sphere_sphere(a.x, a.r, b.x, b.r, g);
   if (!out.touching) return out;
@@ -107,7 +106,6 @@ TEST_CASE("Sphere pairs in lanes match the scalar contact law", "[dem]") {
         REQUIRE((lanes.touching[l] != 0) == e.touching);
         if (!e.touching) {
           ++apart;
-          CHECK(lanes.released[l] == Approx(e.released).epsilon(1e-13).margin(1e-30));
           continue;
         }
         ++touching;

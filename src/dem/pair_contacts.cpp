@@ -21,6 +21,7 @@
 #include "dem/sphere_geometry.hpp"
 #include "dem/sphere_pair_lanes.hpp"
 #include "dem/superquadric_contact.hpp"
+#include "dem/superquadric_pair_lanes.hpp"
 #include "dem/world.hpp"
 
 namespace drumroll::dem {
@@ -30,7 +31,8 @@ namespace {
 // Grain i of the pairs being evaluated: its state, loaded once for all its partners.
 struct GrainI {
   Vec3 x, v, w, v_end, w_end;
-  double r, inv_m;
+  double r = 0, inv_m = 0;
+  GrainI() = default;
   GrainI(const ParticleState& s, const ParticleProperties& pr, std::int64_t i)
       : x(s.x[i]), v(s.v[i]), w(s.omega[i]), v_end(s.v_end[i]), w_end(s.omega_end[i]),
         r(pr.bound_radius[i]), inv_m(pr.inv_mass[i]) {}
@@ -47,6 +49,14 @@ constexpr std::size_t kPrefetchAhead = 8;
 
 struct PairRef {
   std::int32_t i, k;  // grain i and its list entry k
+};
+
+// A candidate of the mixed loop that adds to its grains: touching, just come apart (its
+// history still active), or waiting for its super-quadric solve (job >= 0).
+struct LivePair {
+  std::int32_t i, k, job;
+  bool touching;
+  ContactGeometry geometry;
 };
 
 // Pair (i, j) with history h into lane l.
@@ -187,40 +197,69 @@ void World::compute_pair_contacts(double dt_history) {
     if (count > 0) add_sums(current, sum);
   };
 
-  // Any shapes, grains [first, end): one pass. (failures: the calling thread's count.)
+  // Any shapes, grains [first, end), in three passes. First each candidate is screened in list
+  // order (bounding spheres, the distance bound, the kept plane, the boxes): sphere pairs and
+  // cold starts are settled there, warm-started super-quadric pairs become jobs; then the jobs
+  // are solved eight at a time (superquadric_pair_lanes.hpp); then the live pairs' forces are
+  // added in list order. (failures: the calling thread's count.)
   auto mixed_range = [&](std::int64_t first, std::int64_t end, std::int64_t& failures) {
+    // Each thread keeps its lists between steps: no allocation once they have grown.
+    static thread_local std::vector<LivePair> live;
+    static thread_local std::vector<SqWarmJob> jobs;
+    static thread_local std::vector<SqResult> job_results;
+    static thread_local std::vector<ContactGeometry> job_geometry;
+    live.clear();
+    jobs.clear();
     for (std::int64_t i = first; i < end; ++i) {
       const bool sphere_i = pr.shape[i] == ShapeKind::Sphere;
-      const GrainI gi(s, pr, i);
-      GrainSums sum;
+      const Vec3 xi = s.x[i];
+      const double ri = pr.bound_radius[i];
       for (std::int32_t k = nlist_.start[i]; k < nlist_.start[i + 1]; ++k) {
         const std::int32_t j = nlist_.partner[k];
-        ContactGeometry g;
-        bool touching;
-        if (sphere_i && pr.shape[j] == ShapeKind::Sphere) {
-          touching = sphere_sphere(gi.x, gi.r, s.x[j], pr.bound_radius[j], g);
+        const bool sphere_j = pr.shape[j] == ShapeKind::Sphere;
+        LivePair e{static_cast<std::int32_t>(i), k, -1, false, {}};
+        if (sphere_i && sphere_j) {
+          e.touching = sphere_sphere(xi, ri, s.x[j], pr.bound_radius[j], e.geometry);
         } else {
           SuperquadricWarmStart& warm = pair_warm_[k];
-          const double reach = gi.r + pr.bound_radius[j];
-          if ((s.x[j] - gi.x).squaredNorm() >= reach * reach) {
+          const double reach = ri + pr.bound_radius[j];
+          Vec3 x = Vec3::Zero();
+          double lambda = 1.0;
+          if ((s.x[j] - xi).squaredNorm() >= reach * reach) {
             // Bounding spheres apart. The slack is not kept up to date meanwhile, so it is
             // void; the bound it would take from the spheres is ~0 where they start to overlap.
             if (warm.slack != 0) warm.slack = 0;
-            touching = false;
           } else if (warm.slack > 0 &&
-                     (warm.slack -= separation_loss({gi.x, gi.v, gi.w, gi.r},
+                     (warm.slack -= separation_loss({xi, s.v[i], s.omega[i], ri},
                                                     {s.x[j], s.v[j], s.omega[j], pr.bound_radius[j]}, dt)) > 0) {
-            touching = false;  // known to be apart: no solve while the margin lasts
-          } else {
-            const SqResult res = superquadric_pair(sq_bodies_[i], sq_bodies_[j], warm, g);
+            // known to be apart: no solve while the margin lasts
+          } else if (const SqScreen screen = screen_superquadric_pair(sq_bodies_[i], sq_bodies_[j], warm, x, lambda);
+                     screen == SqScreen::Warm && !sphere_i && !sphere_j) {
+            e.job = static_cast<std::int32_t>(jobs.size());
+            jobs.push_back({static_cast<std::int32_t>(i), j, &warm, x, lambda});
+          } else if (screen != SqScreen::Apart) {
+            const SqResult res = solve_superquadric_pair(sq_bodies_[i], sq_bodies_[j], warm, screen, x, lambda, e.geometry);
             failures += (res == SqResult::Failed);
-            touching = res == SqResult::Touching;
+            e.touching = res == SqResult::Touching;
           }
         }
-        resolve(gi, sum, k, j, touching, g);
+        // Apart with no contact to release: nothing to add.
+        if (e.touching || e.job >= 0 || activity_of(pair_history_[k]) == PairActivity::Active) live.push_back(e);
       }
-      add_sums(i, sum);
     }
+    failures += solve_warm_superquadric_pairs(sq_bodies_, jobs, job_results, job_geometry);
+    std::int32_t current = -1;
+    GrainI gi;
+    GrainSums sum;
+    for (LivePair& e : live) {
+      if (e.i != current) {
+        if (current >= 0) add_sums(current, sum);
+        sum = GrainSums{}, current = e.i, gi = GrainI(s, pr, e.i);
+      }
+      if (e.job >= 0) e.touching = job_results[e.job] == SqResult::Touching, e.geometry = job_geometry[e.job];
+      resolve(gi, sum, e.k, nlist_.partner[e.k], e.touching, e.geometry);
+    }
+    if (current >= 0) add_sums(current, sum);
   };
 
   // Slabs go in runs of consecutive slabs. First every run but its last slab, the runs in

@@ -261,10 +261,11 @@ bool solve_midway(const SqBody& A, const SqBody& B, Vec3& X, double& lambda, Gau
 
 }  // namespace
 
-SqResult superquadric_pair(const SqBody& A, const SqBody& B, SuperquadricWarmStart& warm, ContactGeometry& g) {
+SqScreen screen_superquadric_pair(const SqBody& A, const SqBody& B, SuperquadricWarmStart& warm, Vec3& X,
+                                  double& lambda) {
   const Vec3 d = B.centre - A.centre;
   const double reach = A.bound + B.bound;
-  if (d.squaredNorm() >= reach * reach) return SqResult::Apart;
+  if (d.squaredNorm() >= reach * reach) return SqScreen::Apart;
   // A pair found apart keeps its separating direction; while the planes normal to it still
   // part the grains, that is the answer, at the cost of two support points instead of the box
   // test and a solve. (In the paper scene a third of the solves in the packed bed, three quarters
@@ -277,31 +278,33 @@ SqResult superquadric_pair(const SqBody& A, const SqBody& B, SuperquadricWarmSta
     const double gap = plane_gap(A, B, n) - 1e-10 * std::min(A.bound, B.bound);
     if (gap > 0) {
       warm.slack = gap;
-      return SqResult::Apart;
+      return SqScreen::Apart;
     }
   }
 
   // The boxes only filter out pairs not worth a solve; a pair that touched last step (warm, no
   // plane kept) is worth one.
   const bool touched = warm.valid && warm.plane_body.isZero();
-  if (!touched && !obb_overlap(A, B)) return SqResult::Apart;
+  if (!touched && !obb_overlap(A, B)) return SqScreen::Apart;
+  if (!warm.valid) return SqScreen::Cold;
+  // Last step's midway point, unless the grains have since moved it off the pair.
+  X = A.centre + A.rotation * warm.midway_body;
+  lambda = warm.lambda;
+  if ((X - A.centre).squaredNorm() < reach * reach && (X - B.centre).squaredNorm() < reach * reach)
+    return SqScreen::Warm;
+  return SqScreen::Cold;
+}
 
-  Vec3 X;
-  double lambda = 1.0;
+SqResult solve_superquadric_pair(const SqBody& A, const SqBody& B, SuperquadricWarmStart& warm, SqScreen screen,
+                                 Vec3 X, double lambda, ContactGeometry& g) {
   Gauge ga, gb;
-  bool converged = false;
-  if (warm.valid) {
-    // Last step's midway point, unless the grains have since moved it off the pair.
-    X = A.centre + A.rotation * warm.midway_body;
-    lambda = warm.lambda;
-    // Warm: accept after a step below 3e-3 of the grain size (an error ~1e-5 of it, a normal off
-    // by ~1e-5 rad). Grains move ~1e-3 of their size per step, so a warm solve usually ends after
-    // its first step, and the next step's solve refines it: the error does not accumulate.
-    if ((X - A.centre).squaredNorm() < reach * reach && (X - B.centre).squaredNorm() < reach * reach)
-      converged = solve_midway(A, B, X, lambda, ga, gb, 1e-3);
-  }
+  // Warm: accept after a step below kWarmAccept of the grain size (an error ~1e-5 of it, a
+  // normal off by ~1e-5 rad). Grains move ~1e-3 of their size per step, so a warm solve usually
+  // ends after its first step, and the next step's solve refines it: the error does not
+  // accumulate.
+  bool converged = screen == SqScreen::Warm && solve_midway(A, B, X, lambda, ga, gb, kWarmAccept);
   if (!converged) {  // cold start on the line of centres, split in the ratio of the bounding radii
-    X = A.centre + d * (A.bound / reach);
+    X = A.centre + (B.centre - A.centre) * (A.bound / (A.bound + B.bound));
     Gauge a0, b0;
     gauge_pair(A, B, X, false, a0, b0);
     lambda = b0.grad.norm() > 0 ? a0.grad.norm() / b0.grad.norm() : 1.0;
@@ -312,6 +315,11 @@ SqResult superquadric_pair(const SqBody& A, const SqBody& B, SuperquadricWarmSta
     warm.plane_body.setZero();
     return SqResult::Failed;
   }
+  return finish_superquadric_pair(A, B, warm, X, lambda, ga, gb, g);
+}
+
+SqResult finish_superquadric_pair(const SqBody& A, const SqBody& B, SuperquadricWarmStart& warm, const Vec3& X,
+                                  double lambda, const Gauge& ga, const Gauge& gb, ContactGeometry& g) {
   warm.midway_body = A.rotation.transpose() * (X - A.centre);
   warm.lambda = lambda;
   warm.valid = true;
@@ -339,6 +347,14 @@ SqResult superquadric_pair(const SqBody& A, const SqBody& B, SuperquadricWarmSta
   g.overlap = ta + tb;
   g.point = X + 0.5 * (tb - ta) * n;
   return SqResult::Touching;
+}
+
+SqResult superquadric_pair(const SqBody& A, const SqBody& B, SuperquadricWarmStart& warm, ContactGeometry& g) {
+  Vec3 X = Vec3::Zero();
+  double lambda = 1.0;
+  const SqScreen screen = screen_superquadric_pair(A, B, warm, X, lambda);
+  if (screen == SqScreen::Apart) return SqResult::Apart;
+  return solve_superquadric_pair(A, B, warm, screen, X, lambda, g);
 }
 
 namespace {

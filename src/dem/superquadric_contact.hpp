@@ -110,8 +110,28 @@ Vec3 superquadric_support(const Vec3& half_axes, double n, const Vec3& d);
 // exact up to round-off for any direction (no iteration: two support points).
 double plane_gap(const SqBody& a, const SqBody& b, const Vec3& normal);
 
-// A against B; on Touching, g.normal points from B into A.
+// A against B; on Touching, g.normal points from B into A. It is the three stages below in turn.
 SqResult superquadric_pair(const SqBody& a, const SqBody& b, SuperquadricWarmStart& warm, ContactGeometry& g);
+
+// The stages of superquadric_pair, for callers that solve many pairs together
+// (superquadric_pair_lanes.hpp). Screening settles the pairs that need no solve (bounding spheres,
+// the kept separating plane, the oriented boxes) and says how the rest start: from last step's
+// midway point (Warm, with X and lambda set) or from the line of centres (Cold).
+enum class SqScreen { Apart, Warm, Cold };
+SqScreen screen_superquadric_pair(const SqBody& a, const SqBody& b, SuperquadricWarmStart& warm, Vec3& X,
+                                  double& lambda);
+// A warm start is accepted after a Newton step below this fraction of the smaller bounding radius
+// with the residual below it as well; a cold one after 1e-6.
+constexpr double kWarmAccept = 1e-3;
+// Newton from (X, lambda) for a Warm screen, from the line of centres for a Cold one or when the
+// warm solve fails; then the finish below.
+SqResult solve_superquadric_pair(const SqBody& a, const SqBody& b, SuperquadricWarmStart& warm, SqScreen screen,
+                                 Vec3 X, double lambda, ContactGeometry& g);
+// From the converged midway point X (with lambda and both gauges there, their Hessians at the
+// point of the last Newton step): the warm start kept for next step, and either the separating
+// plane (Apart) or the contact geometry (Touching).
+SqResult finish_superquadric_pair(const SqBody& a, const SqBody& b, SuperquadricWarmStart& warm, const Vec3& X,
+                                  double lambda, const Gauge& ga, const Gauge& gb, ContactGeometry& g);
 SqResult superquadric_plane(const SqBody& a, const Vec3& origin, const Vec3& normal, ContactGeometry& g);
 // warm (optional, in/out): the outward radial direction of the contact found last step, zero if
 // none; the support iteration starts there (two support points instead of about five) and

@@ -6,11 +6,16 @@
 // A bed of spheres goes in two passes per slab range: first every candidate's distance, which
 // lists without a branch the pairs that touch or have just come apart (known from one activity
 // byte per candidate, not from its 40-byte history); then the forces of that list, eight pairs
-// at a time in SIMD lanes (sphere_pair_lanes.hpp), fetching the histories ahead, and added to
+// at a time in SIMD lanes (pair_lanes.hpp), fetching the histories ahead, and added to
 // the grains in list order. In the rotating drum 93 % of the candidates are apart (about 15 000
 // of 215 000 touch in a step), so the first pass no longer streams their histories. The pairs
 // and the order of every sum are those of a one-pass loop; the lanes' arithmetic equals the
 // scalar contact law's up to the compiler's fusing of multiply-adds.
+//
+// Scenes with super-quadrics go in three passes per range: screening in list order (what needs
+// no solve is settled there, and cold starts are solved), the warm-started solves eight at a
+// time (superquadric_pair_lanes.hpp), then the live pairs' forces in lanes as for spheres, in
+// list order.
 #include <omp.h>
 
 #include <algorithm>
@@ -19,7 +24,7 @@
 
 #include "dem/contact_force.hpp"
 #include "dem/sphere_geometry.hpp"
-#include "dem/sphere_pair_lanes.hpp"
+#include "dem/pair_lanes.hpp"
 #include "dem/superquadric_contact.hpp"
 #include "dem/superquadric_pair_lanes.hpp"
 #include "dem/world.hpp"
@@ -27,16 +32,6 @@
 namespace drumroll::dem {
 
 namespace {
-
-// Grain i of the pairs being evaluated: its state, loaded once for all its partners.
-struct GrainI {
-  Vec3 x, v, w, v_end, w_end;
-  double r = 0, inv_m = 0;
-  GrainI() = default;
-  GrainI(const ParticleState& s, const ParticleProperties& pr, std::int64_t i)
-      : x(s.x[i]), v(s.v[i]), w(s.omega[i]), v_end(s.v_end[i]), w_end(s.omega_end[i]),
-        r(pr.bound_radius[i]), inv_m(pr.inv_mass[i]) {}
-};
 
 // What grain i gathers over its partners, added to its arrays once at the end.
 struct GrainSums {
@@ -60,7 +55,7 @@ struct LivePair {
 };
 
 // Pair (i, j) with history h into lane l.
-void load_lane(SpherePairLanes& p, int l, const ParticleState& s, const ParticleProperties& pr,
+void load_lane(PairLanes& p, int l, const ParticleState& s, const ParticleProperties& pr,
                std::int32_t i, std::int32_t j, const ContactHistory& h) {
   for (int d = 0; d < 3; ++d) {
     p.xi[d][l] = s.x[i][d], p.xj[d][l] = s.x[j][d];
@@ -75,7 +70,7 @@ void load_lane(SpherePairLanes& p, int l, const ParticleState& s, const Particle
   p.damping[l] = h.damping;
 }
 
-Vec3 lane_vec(const double (&lanes)[3][kSpherePairLanes], int l) {
+Vec3 lane_vec(const double (&lanes)[3][kPairLanes], int l) {
   return Vec3(lanes[0][l], lanes[1][l], lanes[2][l]);
 }
 
@@ -123,25 +118,23 @@ void World::compute_pair_contacts(double dt_history) {
     hist = ContactHistory{};
   };
 
-  // Pair k = (i, j) with its geometry, by the scalar contact law.
-  auto resolve = [&](const GrainI& gi, GrainSums& sum, std::int32_t k, std::int32_t j, bool touching,
-                     const ContactGeometry& g) {
-    ContactHistory& hist = pair_history_[k];
-    if (!touching) return release_if_open(sum, j, hist);
-    const Vec3 arm_i = g.point - gi.x, arm_j = g.point - s.x[j];
-    const Vec3 v_half = gi.v + gi.w.cross(arm_i) - s.v[j] - s.omega[j].cross(arm_j);
-    const Vec3 v_end = gi.v_end + gi.w_end.cross(arm_i) - s.v_end[j] - s.omega_end[j].cross(arm_j);
-    if (hist.damping == 0.0) hist.damping = normal_damping(law, 1.0 / (gi.inv_m + pr.inv_mass[j]));
-    const ContactResult c = contact_force(law, g, v_half, v_end, hist.damping, dt_history, hist.xi);
-    hist.overlap = g.overlap;
-    add_contact(sum, j, c.force, arm_i.cross(c.force), arm_j.cross(c.force), c.e_normal, c.e_tangential, c.e_sliding);
-  };
   auto add_sums = [&](std::int64_t i, const GrainSums& sum) {
     s.f[i] += sum.f;
     s.torque[i] += sum.torque;
     diss[kNormalDashpotPP][i] += sum.e_normal;
     diss[kTangentialDashpotPP][i] += sum.e_tangential;
     diss[kSlidingPP][i] += sum.e_sliding;
+  };
+  // Lane l's pair, list entry k, from the lane kernels: its history and its share of the sums.
+  auto add_lane = [&](const PairLanes& lanes, int l, GrainSums& sum, std::int32_t k) {
+    const std::int32_t j = nlist_.partner[k];
+    ContactHistory& hist = pair_history_[k];
+    if (!lanes.touching[l]) return release_if_open(sum, j, hist);
+    hist.xi = lane_vec(lanes.spring, l);
+    hist.overlap = lanes.overlap[l];
+    hist.damping = lanes.damping[l];
+    add_contact(sum, j, lane_vec(lanes.force, l), lane_vec(lanes.torque_i, l), lane_vec(lanes.torque_j, l),
+                lanes.e_normal[l], lanes.e_tangential[l], lanes.e_sliding[l]);
   };
 
   // Spheres, grains [first, end): the two passes (see the top of the file).
@@ -161,12 +154,12 @@ void World::compute_pair_contacts(double dt_history) {
         count += keep;
       }
     }
-    // Then the live pairs' forces, kSpherePairLanes at a time, added to the grains in list order.
-    static thread_local SpherePairLanes lanes;
+    // Then the live pairs' forces, kPairLanes at a time, added to the grains in list order.
+    static thread_local PairLanes lanes;
     std::int32_t current = count > 0 ? live[0].i : 0;
     GrainSums sum;
-    for (std::size_t e0 = 0; e0 < count; e0 += kSpherePairLanes) {
-      const int m = static_cast<int>(std::min<std::size_t>(kSpherePairLanes, count - e0));
+    for (std::size_t e0 = 0; e0 < count; e0 += kPairLanes) {
+      const int m = static_cast<int>(std::min<std::size_t>(kPairLanes, count - e0));
       for (int l = 0; l < m; ++l) {
         const std::size_t e = e0 + l;
         // The histories of the live pairs are scattered through the list: fetch ahead.
@@ -175,23 +168,13 @@ void World::compute_pair_contacts(double dt_history) {
       }
       solve_sphere_pairs(law, dt_history, lanes);
       for (int l = 0; l < m; ++l) {
-        const std::int32_t i = live[e0 + l].i, k = live[e0 + l].k, j = nlist_.partner[k];
+        const std::int32_t i = live[e0 + l].i, k = live[e0 + l].k;
         if (i != current) {
           add_sums(current, sum);
           sum = GrainSums{}, current = i;
         }
-        ContactHistory& hist = pair_history_[k];
-        if (!lanes.touching[l]) {
-          release_if_open(sum, j, hist);
-          pair_active_[k] = PairActivity::Apart;
-          continue;
-        }
-        hist.xi = lane_vec(lanes.spring, l);
-        hist.overlap = lanes.overlap[l];
-        hist.damping = lanes.damping[l];
-        add_contact(sum, j, lane_vec(lanes.force, l), lane_vec(lanes.torque_i, l), lane_vec(lanes.torque_j, l),
-                    lanes.e_normal[l], lanes.e_tangential[l], lanes.e_sliding[l]);
-        pair_active_[k] = PairActivity::Active;
+        add_lane(lanes, l, sum, k);
+        pair_active_[k] = lanes.touching[l] ? PairActivity::Active : PairActivity::Apart;
       }
     }
     if (count > 0) add_sums(current, sum);
@@ -248,18 +231,32 @@ void World::compute_pair_contacts(double dt_history) {
       }
     }
     failures += solve_warm_superquadric_pairs(sq_bodies_, jobs, job_results, job_geometry);
-    std::int32_t current = -1;
-    GrainI gi;
+    // The live pairs' forces, kPairLanes at a time, added to the grains in list order.
+    static thread_local PairLanes lanes;
+    std::int32_t current = live.empty() ? 0 : live[0].i;
     GrainSums sum;
-    for (LivePair& e : live) {
-      if (e.i != current) {
-        if (current >= 0) add_sums(current, sum);
-        sum = GrainSums{}, current = e.i, gi = GrainI(s, pr, e.i);
+    for (std::size_t e0 = 0; e0 < live.size(); e0 += kPairLanes) {
+      const int m = static_cast<int>(std::min<std::size_t>(kPairLanes, live.size() - e0));
+      for (int l = 0; l < m; ++l) {
+        const LivePair& e = live[e0 + l];
+        const bool job = e.job >= 0;
+        const ContactGeometry& g = job ? job_geometry[e.job] : e.geometry;
+        load_lane(lanes, l, s, pr, e.i, nlist_.partner[e.k], pair_history_[e.k]);
+        lanes.touching[l] = job ? job_results[e.job] == SqResult::Touching : e.touching;
+        for (int d = 0; d < 3; ++d) lanes.normal[d][l] = g.normal[d], lanes.point[d][l] = g.point[d];
+        lanes.overlap[l] = g.overlap;
       }
-      if (e.job >= 0) e.touching = job_results[e.job] == SqResult::Touching, e.geometry = job_geometry[e.job];
-      resolve(gi, sum, e.k, nlist_.partner[e.k], e.touching, e.geometry);
+      solve_pairs_at_contacts(law, dt_history, lanes);
+      for (int l = 0; l < m; ++l) {
+        const LivePair& e = live[e0 + l];
+        if (e.i != current) {
+          add_sums(current, sum);
+          sum = GrainSums{}, current = e.i;
+        }
+        add_lane(lanes, l, sum, e.k);
+      }
     }
-    if (current >= 0) add_sums(current, sum);
+    if (!live.empty()) add_sums(current, sum);
   };
 
   // Slabs go in runs of consecutive slabs. First every run but its last slab, the runs in

@@ -82,18 +82,10 @@ ShapePower shape_power(const SqBody& b, const Vec3& x) {
   return out;
 }
 
-// Solves G(x0 + t dir) = 1 for t >= 0 where G(x0) = g0 < 1, with gradient grad0 and curvature
-// curv = dir.H.dir there (dir a unit vector). The second-order guess starts Newton within
-// ~(t / size)^2 t of the root, so one correction is usually all it takes. Newton runs on
-// F = G^n, which has the same root: F is convex along the line, so Newton overshoots at most
-// once; a bracket guards it.
-// trust_guess: g0 and grad0 come from the converged midway solve (g0 to second order in its last
-// step), so a guess shorter than kTrustedExit of the grain is the root to within ~1e-5 of itself
-// (paper scene, 10^7 exits: mean 3e-8, worst 1.2e-5) and the check, one shape evaluation, is
-// skipped. With g0 only to first order the guess was off by up to 2e-3 of itself.
-constexpr double kTrustedExit = 3e-3;
-double exit_distance(const SqBody& b, const Vec3& x0, const Vec3& dir, double g0, const Vec3& grad0,
-                     double curv = 0.0, bool trust_guess = false) {
+}  // namespace
+
+double superquadric_exit_distance(const SqBody& b, const Vec3& x0, const Vec3& dir, double g0, const Vec3& grad0,
+                                  double curv, bool trust_guess) {
   double lo = 0, hi = 4.0 * b.bound + (x0 - b.centre).norm();
   const double slope = grad0.dot(dir), rise = 1.0 - g0;
   double t = 0.0;
@@ -115,8 +107,6 @@ double exit_distance(const SqBody& b, const Vec3& x0, const Vec3& dir, double g0
   }
   return t;
 }
-
-}  // namespace
 
 namespace {
 
@@ -318,37 +308,6 @@ SqResult solve_superquadric_pair(const SqBody& A, const SqBody& B, SuperquadricW
   return finish_superquadric_pair(A, B, warm, X, lambda, ga, gb, g);
 }
 
-SqResult finish_superquadric_pair(const SqBody& A, const SqBody& B, SuperquadricWarmStart& warm, const Vec3& X,
-                                  double lambda, const Gauge& ga, const Gauge& gb, ContactGeometry& g) {
-  warm.midway_body = A.rotation.transpose() * (X - A.centre);
-  warm.lambda = lambda;
-  warm.valid = true;
-  const double level = 0.5 * (ga.g + gb.g);
-  // Common normal (from B into A).
-  const Vec3 n = (gb.grad.normalized() - ga.grad.normalized()).normalized();
-  if (level >= 1.0) {
-    // The plane through X normal to n separates the grains' level sets G = level, which touch
-    // there. By Euler's theorem for the degree-one gauge, the level set of A reaches
-    // (X - c_A).(-n) along -n and A itself 1/level of that, so A is (1 - 1/level) (X - c_A).(-n)
-    // short of the plane; likewise B. Their sum is the distance bound below. The solve's own
-    // error (a step below 1e-3 of the smaller grain, so X within ~1e-6 of it) is taken off.
-    const double gap = (1.0 - 1.0 / level) * (A.centre - B.centre).dot(n) - 1e-5 * std::min(A.bound, B.bound);
-    warm.slack = std::max(gap, 0.0);
-    warm.plane_body = (A.rotation.transpose() * n).cast<float>();
-    return SqResult::Apart;
-  }
-  warm.slack = 0.0;
-  warm.plane_body.setZero();
-
-  // The two surface points on the normal line through X.
-  const double ta = exit_distance(A, X, -n, ga.g, ga.grad, n.dot(ga.hess * n), true);
-  const double tb = exit_distance(B, X, n, gb.g, gb.grad, n.dot(gb.hess * n), true);
-  g.normal = n;
-  g.overlap = ta + tb;
-  g.point = X + 0.5 * (tb - ta) * n;
-  return SqResult::Touching;
-}
-
 SqResult superquadric_pair(const SqBody& A, const SqBody& B, SuperquadricWarmStart& warm, ContactGeometry& g) {
   Vec3 X = Vec3::Zero();
   double lambda = 1.0;
@@ -397,7 +356,7 @@ bool solve_midway(const SqBody& A, const SqBody& B, Vec3& X, double& lambda, Gau
       const Vec3 dX = s * xi;
       X += dX;
       lambda = std::max(lambda + dl, 0.5 * lambda);
-      // The gauges to second order: the exit distances start from them (exit_distance).
+      // The gauges to second order: the exit distances start from them (superquadric_exit_distance).
       ga.g += ga.grad.dot(dX) + 0.5 * dX.dot(ga.hess * dX);
       gb.g += gb.grad.dot(dX) + 0.5 * dX.dot(gb.hess * dX);
       ga.grad += ga.hess * dX, gb.grad += gb.hess * dX;
@@ -537,7 +496,7 @@ SqResult superquadric_triangle(const SqBody& a, const Vec3& p0, const Vec3& p1, 
   const Gauge q = gauge(a, best_point, false);
   if (q.grad.squaredNorm() == 0) return SqResult::Failed;
   const Vec3 out = q.grad.normalized();
-  const double depth = exit_distance(a, best_point, out, q.g, q.grad);
+  const double depth = superquadric_exit_distance(a, best_point, out, q.g, q.grad);
   g.normal = -out;
   g.overlap = depth;
   g.point = best_point + 0.5 * depth * out;

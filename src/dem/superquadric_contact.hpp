@@ -129,9 +129,23 @@ SqResult solve_superquadric_pair(const SqBody& a, const SqBody& b, SuperquadricW
                                  Vec3 X, double lambda, ContactGeometry& g);
 // From the converged midway point X (with lambda and both gauges there, their Hessians at the
 // point of the last Newton step): the warm start kept for next step, and either the separating
-// plane (Apart) or the contact geometry (Touching).
+// plane (Apart) or the contact geometry (Touching). (Defined with the lane version it runs on,
+// superquadric_pair_lanes.cpp.)
 SqResult finish_superquadric_pair(const SqBody& a, const SqBody& b, SuperquadricWarmStart& warm, const Vec3& X,
                                   double lambda, const Gauge& ga, const Gauge& gb, ContactGeometry& g);
+
+// Solves G(x0 + t dir) = 1 for t >= 0 where G(x0) = g0 < 1, with gradient grad0 and curvature
+// curv = dir.H.dir there (dir a unit vector). The second-order guess starts Newton within
+// ~(t / size)^2 t of the root, so one correction is usually all it takes. Newton runs on
+// F = G^n, which has the same root: F is convex along the line, so Newton overshoots at most
+// once; a bracket guards it.
+// trust_guess: g0 and grad0 come from the converged midway solve (g0 to second order in its last
+// step), so a guess shorter than kTrustedExit of the grain is the root to within ~1e-5 of itself
+// (paper scene, 10^7 exits: mean 3e-8, worst 1.2e-5) and the check, one shape evaluation, is
+// skipped. With g0 only to first order the guess was off by up to 2e-3 of itself.
+constexpr double kTrustedExit = 3e-3;
+double superquadric_exit_distance(const SqBody& b, const Vec3& x0, const Vec3& dir, double g0, const Vec3& grad0,
+                                  double curv = 0.0, bool trust_guess = false);
 SqResult superquadric_plane(const SqBody& a, const Vec3& origin, const Vec3& normal, ContactGeometry& g);
 // warm (optional, in/out): the outward radial direction of the contact found last step, zero if
 // none; the support iteration starts there (two support points instead of about five) and

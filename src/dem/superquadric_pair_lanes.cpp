@@ -1,6 +1,7 @@
 #include "dem/superquadric_pair_lanes.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "dem/fast_pow.hpp"
 
@@ -18,6 +19,10 @@ V load(const double (&a)[W]) {
   return v;
 }
 void store(double (&a)[W], const V& v) { __builtin_memcpy(a, &v, sizeof v); }
+V sqrt_lanes(V x) {
+  for (int l = 0; l < W; ++l) x[l] = std::sqrt(x[l]);  // one vector square root (-fno-math-errno)
+  return x;
+}
 
 // Symmetric 3x3 as xx, yy, zz, xy, xz, yz.
 struct Sym {
@@ -97,7 +102,7 @@ void load_midway_lane(SqMidwayLanes& p, int l, const SqBody& a, const SqBody& b,
       to.inv_half_axes[i][l] = from.inv_half_axes[i];
       for (int j = 0; j < 3; ++j) to.rotation[3 * i + j][l] = from.rotation(i, j);
     }
-    to.n[l] = from.n, to.inv_n[l] = from.inv_n;
+    to.n[l] = from.n, to.inv_n[l] = from.inv_n, to.bound[l] = from.bound;
   };
   grain(p.a, a);
   grain(p.b, b);
@@ -164,18 +169,99 @@ void midway_step_lanes(SqMidwayLanes& p) {
   __builtin_memcpy(p.accepted, &accepted, sizeof accepted);
 }
 
-void midway_lane_result(const SqMidwayLanes& p, int l, Vec3& x, double& lambda, Gauge& ga, Gauge& gb) {
-  x = Vec3(p.x[0][l], p.x[1][l], p.x[2][l]);
-  lambda = p.lambda[l];
-  auto gauge = [l](const SqMidwayLanes::Grain& b, Gauge& g) {
-    g.g = b.g[l];
-    g.grad = Vec3(b.grad[0][l], b.grad[1][l], b.grad[2][l]);
-    const double xx = b.hess[0][l], yy = b.hess[1][l], zz = b.hess[2][l];
-    const double xy = b.hess[3][l], xz = b.hess[4][l], yz = b.hess[5][l];
-    g.hess << xx, xy, xz, xy, yy, yz, xz, yz, zz;
+void finish_lanes(SqMidwayLanes& p) {
+  SqMidwayLanes::Finish& out = p.finish;
+  const SqMidwayLanes::Grain &A = p.a, &B = p.b;
+  V RA[9];
+  for (int e = 0; e < 9; ++e) RA[e] = load(A.rotation[e]);
+  auto body_of_a = [&](const V (&v)[3], int i) { return RA[i] * v[0] + RA[3 + i] * v[1] + RA[6 + i] * v[2]; };
+  const V x[3] = {load(p.x[0]), load(p.x[1]), load(p.x[2])};
+  const V ca[3] = {load(A.centre[0]), load(A.centre[1]), load(A.centre[2])};
+  const V cb[3] = {load(B.centre[0]), load(B.centre[1]), load(B.centre[2])};
+  const V xa[3] = {x[0] - ca[0], x[1] - ca[1], x[2] - ca[2]};
+  for (int i = 0; i < 3; ++i) store(out.midway_body[i], body_of_a(xa, i));
+  // Common normal (from B into A) from the unit gradients (a zero vector stays zero, as in
+  // Eigen's normalized()).
+  const V ga[3] = {load(A.grad[0]), load(A.grad[1]), load(A.grad[2])};
+  const V gb[3] = {load(B.grad[0]), load(B.grad[1]), load(B.grad[2])};
+  const V la = sqrt_lanes(dot(ga, ga)), lb = sqrt_lanes(dot(gb, gb));
+  V d[3], n[3];
+  for (int i = 0; i < 3; ++i) d[i] = (lb > 0 ? gb[i] / lb : gb[i]) - (la > 0 ? ga[i] / la : ga[i]);
+  const V ld = sqrt_lanes(dot(d, d));
+  for (int i = 0; i < 3; ++i) n[i] = ld > 0 ? d[i] / ld : d[i], store(out.normal[i], n[i]);
+  const V level = 0.5 * (load(A.g) + load(B.g));
+  const Mask touching = level < 1.0;
+  __builtin_memcpy(out.touching, &touching, sizeof touching);
+  // Apart: the bound and the plane (finish_superquadric_pair's derivation).
+  const V ab[3] = {ca[0] - cb[0], ca[1] - cb[1], ca[2] - cb[2]};
+  const V ba = load(A.bound), bb = load(B.bound);
+  const V gap = (1.0 - 1.0 / level) * dot(ab, n) - 1e-5 * (ba < bb ? ba : bb);
+  store(out.slack, gap > 0.0 ? gap : V{});
+  for (int i = 0; i < 3; ++i) store(out.plane[i], body_of_a(n, i));
+  // Touching: each grain's exit along the normal line from its second-order guess
+  // (superquadric_exit_distance with trust_guess).
+  auto exit_guess = [&](const SqMidwayLanes::Grain& b, const V (&c)[3], const V (&grad)[3], double sign,
+                        double (&t_out)[W], double (&curv_out)[W], std::int64_t (&trusted_out)[W]) {
+    const V h[6] = {load(b.hess[0]), load(b.hess[1]), load(b.hess[2]), load(b.hess[3]), load(b.hess[4]), load(b.hess[5])};
+    const V curv = h[0] * n[0] * n[0] + h[1] * n[1] * n[1] + h[2] * n[2] * n[2] +
+                   2.0 * (h[3] * n[0] * n[1] + h[4] * n[0] * n[2] + h[5] * n[1] * n[2]);
+    const V r[3] = {x[0] - c[0], x[1] - c[1], x[2] - c[2]};
+    const V bound = load(b.bound);
+    const V hi = 4.0 * bound + sqrt_lanes(dot(r, r));
+    const V slope = sign * dot(grad, n), rise = 1.0 - load(b.g);
+    const V guess = 2.0 * rise / (slope + sqrt_lanes(slope * slope + 2.0 * (curv > 0.0 ? curv : V{}) * rise));
+    const V t = slope > 0 ? (guess < hi ? guess : hi) : V{};
+    const Mask trusted = (slope > 0) & (curv >= 0) & (t < kTrustedExit * bound);
+    store(t_out, t);
+    store(curv_out, curv);
+    __builtin_memcpy(trusted_out, &trusted, sizeof trusted);
   };
-  gauge(p.a, ga);
-  gauge(p.b, gb);
+  exit_guess(A, ca, ga, -1.0, out.exit_a, out.curvature_a, out.exit_trusted_a);
+  exit_guess(B, cb, gb, 1.0, out.exit_b, out.curvature_b, out.exit_trusted_b);
+}
+
+SqResult finish_lane(const SqMidwayLanes& p, int l, const SqBody& A, const SqBody& B, SuperquadricWarmStart& warm,
+                     ContactGeometry& g) {
+  const SqMidwayLanes::Finish& f = p.finish;
+  warm.midway_body = Vec3(f.midway_body[0][l], f.midway_body[1][l], f.midway_body[2][l]);
+  warm.lambda = p.lambda[l];
+  warm.valid = true;
+  if (!f.touching[l]) {
+    warm.slack = f.slack[l];
+    warm.plane_body = Eigen::Vector3f(static_cast<float>(f.plane[0][l]), static_cast<float>(f.plane[1][l]),
+                                      static_cast<float>(f.plane[2][l]));
+    return SqResult::Apart;
+  }
+  warm.slack = 0.0;
+  warm.plane_body.setZero();
+  const Vec3 x(p.x[0][l], p.x[1][l], p.x[2][l]), n(f.normal[0][l], f.normal[1][l], f.normal[2][l]);
+  auto grad = [l](const SqMidwayLanes::Grain& b) { return Vec3(b.grad[0][l], b.grad[1][l], b.grad[2][l]); };
+  const double ta = f.exit_trusted_a[l] ? f.exit_a[l]
+                                         : superquadric_exit_distance(A, x, -n, p.a.g[l], grad(p.a), f.curvature_a[l], true);
+  const double tb = f.exit_trusted_b[l] ? f.exit_b[l]
+                                         : superquadric_exit_distance(B, x, n, p.b.g[l], grad(p.b), f.curvature_b[l], true);
+  g.normal = n;
+  g.overlap = ta + tb;
+  g.point = x + 0.5 * (tb - ta) * n;
+  return SqResult::Touching;
+}
+
+SqResult finish_superquadric_pair(const SqBody& A, const SqBody& B, SuperquadricWarmStart& warm, const Vec3& X,
+                                  double lambda, const Gauge& ga, const Gauge& gb, ContactGeometry& g) {
+  // One pair in lane 0 (the other lanes run on stale inputs, unused): the scalar solve's pairs
+  // (cold starts, and warm starts that needed more than one step) are rare.
+  static thread_local SqMidwayLanes p;
+  load_midway_lane(p, 0, A, B, X, lambda);
+  auto put = [](SqMidwayLanes::Grain& b, const Gauge& from) {
+    b.g[0] = from.g;
+    for (int i = 0; i < 3; ++i) b.grad[i][0] = from.grad[i];
+    const double h[6] = {from.hess(0, 0), from.hess(1, 1), from.hess(2, 2), from.hess(0, 1), from.hess(0, 2), from.hess(1, 2)};
+    for (int e = 0; e < 6; ++e) b.hess[e][0] = h[e];
+  };
+  put(p.a, ga);
+  put(p.b, gb);
+  finish_lanes(p);
+  return finish_lane(p, 0, A, B, warm, g);
 }
 
 std::int64_t solve_warm_superquadric_pairs(const std::vector<SqBody>& bodies, const std::vector<SqWarmJob>& jobs,
@@ -191,16 +277,13 @@ std::int64_t solve_warm_superquadric_pairs(const std::vector<SqBody>& bodies, co
       load_midway_lane(lanes, l, bodies[job.a], bodies[job.b], job.x, job.lambda);
     }
     midway_step_lanes(lanes);
+    finish_lanes(lanes);
     for (int l = 0; l < m; ++l) {
       const SqWarmJob& job = jobs[first + l];
       const SqBody &A = bodies[job.a], &B = bodies[job.b];
       SqResult& r = results[first + l];
       if (lanes.accepted[l]) {
-        Vec3 x;
-        double lambda;
-        Gauge ga, gb;
-        midway_lane_result(lanes, l, x, lambda, ga, gb);
-        r = finish_superquadric_pair(A, B, *job.warm, x, lambda, ga, gb, geometry[first + l]);
+        r = finish_lane(lanes, l, A, B, *job.warm, geometry[first + l]);
       } else {
         r = solve_superquadric_pair(A, B, *job.warm, SqScreen::Warm, job.x, job.lambda, geometry[first + l]);
       }

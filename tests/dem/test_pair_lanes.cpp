@@ -1,5 +1,6 @@
-// The sphere pair loop solves its touching pairs in SIMD lanes (sphere_pair_lanes.hpp). Every
-// lane must give what sphere_sphere() + contact_force() give for the same pair: the force, both
+// The pair loops solve their live pairs in SIMD lanes (pair_lanes.hpp). Every lane must give
+// what sphere_sphere() + contact_force() give for the same pair, or contact_force() alone for a
+// given geometry (as super-quadric pairs have it): the force, both
 // torques, the three losses and the history kept, over sticking and sliding contacts, fresh and
 // old ones, the clipped law and frictionless and very rough grains. The lanes do the same
 // arithmetic with selects instead of branches; only the compiler's fusing of multiply-adds may
@@ -10,7 +11,7 @@
 
 #include "dem/contact_force.hpp"
 #include "dem/sphere_geometry.hpp"
-#include "dem/sphere_pair_lanes.hpp"
+#include "dem/pair_lanes.hpp"
 #include "dem/world.hpp"
 
 using namespace drumroll;
@@ -30,13 +31,11 @@ struct Expected {
   bool sliding = false;
 };
 
-// What the scalar path (the one walls and super-quadrics use) gives for pair (a, b).
-Expected scalar_pair(const ContactLaw& law, double dt, const Grain& a, const Grain& b, Vec3 spring,
-                     double damping) {
+// What the scalar contact law (the one walls use) gives for pair (a, b) touching with geometry g.
+Expected scalar_law(const ContactLaw& law, double dt, const Grain& a, const Grain& b, const ContactGeometry& g,
+                    Vec3 spring, double damping) {
   Expected out;
-  ContactGeometry g;
-  out.touching = sphere_sphere(a.x, a.r, b.x, b.r, g);
-  if (!out.touching) return out;
+  out.touching = true;
   const Vec3 arm_i = g.point - a.x, arm_j = g.point - b.x;
   const Vec3 v_half = a.v + a.w.cross(arm_i) - b.v - b.w.cross(arm_j);
   const Vec3 v_end = a.v_end + a.w_end.cross(arm_i) - b.v_end - b.w_end.cross(arm_j);
@@ -50,16 +49,24 @@ Expected scalar_pair(const ContactLaw& law, double dt, const Grain& a, const Gra
   return out;
 }
 
-void put(double (&lane)[3][kSpherePairLanes], int l, const Vec3& v) {
+// The same with the spheres' own geometry, sphere_sphere().
+Expected scalar_pair(const ContactLaw& law, double dt, const Grain& a, const Grain& b, Vec3 spring,
+                     double damping) {
+  ContactGeometry g;
+  if (!sphere_sphere(a.x, a.r, b.x, b.r, g)) return Expected{};
+  return scalar_law(law, dt, a, b, g, spring, damping);
+}
+
+void put(double (&lane)[3][kPairLanes], int l, const Vec3& v) {
   for (int d = 0; d < 3; ++d) lane[d][l] = v[d];
 }
-Vec3 get(const double (&lane)[3][kSpherePairLanes], int l) {
+Vec3 get(const double (&lane)[3][kPairLanes], int l) {
   return Vec3(lane[0][l], lane[1][l], lane[2][l]);
 }
 
 }  // namespace
 
-TEST_CASE("Sphere pairs in lanes match the scalar contact law", "[dem]") {
+TEST_CASE("Pairs in lanes match the scalar contact law", "[dem]") {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   auto vec = [&](double scale) -> Vec3 { return Vec3(u(rng), u(rng), u(rng)) * scale; };
@@ -74,13 +81,31 @@ TEST_CASE("Sphere pairs in lanes match the scalar contact law", "[dem]") {
   rough.friction = 2.0;
 
   int touching = 0, sliding = 0, sticking = 0, apart = 0, clipped_steps = 0;
+  // Lane l of `lanes` against the scalar law's e (normal: the contact normal it used).
+  auto check = [&](const ContactLaw& law, const PairLanes& lanes, int l, const Expected& e, const Vec3& spring_before,
+                   const Vec3& normal) {
+    // Scales: the elastic normal force (a clipped contact's force can round to zero on one
+    // path and not the other), its lever arm, and the work it does over a step.
+    const double f_scale = std::max(e.force.norm(), law.k_n * e.overlap);
+    clipped_steps += law.clip_attractive && std::abs(e.force.dot(normal)) <= 1e-12 * f_scale;
+    const double t_scale = f_scale * 2 * r, e_scale = f_scale * 1e-5;
+    CHECK((get(lanes.force, l) - e.force).norm() <= 1e-12 * f_scale);
+    CHECK((get(lanes.torque_i, l) - e.torque_i).norm() <= 1e-12 * t_scale);
+    CHECK((get(lanes.torque_j, l) - e.torque_j).norm() <= 1e-12 * t_scale);
+    CHECK((get(lanes.spring, l) - e.spring).norm() <= 1e-12 * (e.spring.norm() + spring_before.norm() + e.overlap));
+    CHECK(std::abs(lanes.e_normal[l] - e.e_normal) <= 1e-12 * e_scale + 1e-12 * std::abs(e.e_normal));
+    CHECK(std::abs(lanes.e_tangential[l] - e.e_tangential) <= 1e-12 * e_scale + 1e-12 * std::abs(e.e_tangential));
+    CHECK(std::abs(lanes.e_sliding[l] - e.e_sliding) <= 1e-10 * e_scale + 1e-10 * std::abs(e.e_sliding));
+    CHECK(lanes.overlap[l] == Approx(e.overlap).epsilon(1e-12));
+    CHECK(lanes.damping[l] == Approx(e.damping).epsilon(1e-14));
+  };
   for (const ContactLaw* law : {&base, &clipped, &frictionless, &rough}) {
     for (int round = 0; round < 200; ++round) {
-      SpherePairLanes lanes;
-      Grain a[kSpherePairLanes], b[kSpherePairLanes];
-      Vec3 spring[kSpherePairLanes];
-      double damping[kSpherePairLanes];
-      for (int l = 0; l < kSpherePairLanes; ++l) {
+      PairLanes lanes;
+      Grain a[kPairLanes], b[kPairLanes];
+      Vec3 spring[kPairLanes];
+      double damping[kPairLanes];
+      for (int l = 0; l < kPairLanes; ++l) {
         a[l] = {vec(0.05), vec(0.5), vec(500.0), vec(0.5), vec(500.0), r * (1.0 + 0.5 * u(rng)), 1.0 / 1.45e-6};
         b[l] = a[l];
         b[l].v = vec(0.5), b[l].w = vec(500.0), b[l].v_end = vec(0.5), b[l].w_end = vec(500.0);
@@ -100,31 +125,34 @@ TEST_CASE("Sphere pairs in lanes match the scalar contact law", "[dem]") {
         put(lanes.spring, l, spring[l]);
         lanes.damping[l] = damping[l];
       }
+      // The same pairs with a given geometry (as super-quadrics have it): the spheres' own,
+      // tilted, shifted and deepened, so that it is not what the sphere kernel would compute.
+      PairLanes given = lanes;
+      ContactGeometry tilted[kPairLanes];
+      for (int l = 0; l < kPairLanes; ++l) {
+        ContactGeometry& g = tilted[l];
+        given.touching[l] = sphere_sphere(a[l].x, a[l].r, b[l].x, b[l].r, g);
+        g.normal = (g.normal + vec(0.2)).normalized();
+        g.point += vec(0.2 * r);
+        g.overlap *= 1.3;
+        put(given.normal, l, g.normal), put(given.point, l, g.point);
+        given.overlap[l] = g.overlap;
+      }
       solve_sphere_pairs(*law, dt, lanes);
-      for (int l = 0; l < kSpherePairLanes; ++l) {
+      solve_pairs_at_contacts(*law, dt, given);
+      for (int l = 0; l < kPairLanes; ++l) {
         const Expected e = scalar_pair(*law, dt, a[l], b[l], spring[l], damping[l]);
         REQUIRE((lanes.touching[l] != 0) == e.touching);
+        REQUIRE((given.touching[l] != 0) == e.touching);
         if (!e.touching) {
           ++apart;
           continue;
         }
         ++touching;
         (e.sliding ? sliding : sticking) += 1;
-        const Vec3 normal = (a[l].x - b[l].x).normalized();
-        // Scales: the elastic normal force (a clipped contact's force can round to zero on one
-        // path and not the other), its lever arm, and the work it does over a step.
-        const double f_scale = std::max(e.force.norm(), law->k_n * e.overlap);
-        clipped_steps += law->clip_attractive && std::abs(e.force.dot(normal)) <= 1e-12 * f_scale;
-        const double t_scale = f_scale * 2 * r, e_scale = f_scale * 1e-5;
-        CHECK((get(lanes.force, l) - e.force).norm() <= 1e-12 * f_scale);
-        CHECK((get(lanes.torque_i, l) - e.torque_i).norm() <= 1e-12 * t_scale);
-        CHECK((get(lanes.torque_j, l) - e.torque_j).norm() <= 1e-12 * t_scale);
-        CHECK((get(lanes.spring, l) - e.spring).norm() <= 1e-12 * (e.spring.norm() + spring[l].norm() + e.overlap));
-        CHECK(std::abs(lanes.e_normal[l] - e.e_normal) <= 1e-12 * e_scale + 1e-12 * std::abs(e.e_normal));
-        CHECK(std::abs(lanes.e_tangential[l] - e.e_tangential) <= 1e-12 * e_scale + 1e-12 * std::abs(e.e_tangential));
-        CHECK(std::abs(lanes.e_sliding[l] - e.e_sliding) <= 1e-10 * e_scale + 1e-10 * std::abs(e.e_sliding));
-        CHECK(lanes.overlap[l] == Approx(e.overlap).epsilon(1e-12));
-        CHECK(lanes.damping[l] == Approx(e.damping).epsilon(1e-14));
+        check(*law, lanes, l, e, spring[l], (a[l].x - b[l].x).normalized());
+        check(*law, given, l, scalar_law(*law, dt, a[l], b[l], tilted[l], spring[l], damping[l]), spring[l],
+              tilted[l].normal);
       }
     }
   }

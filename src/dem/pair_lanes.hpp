@@ -1,5 +1,5 @@
 #pragma once
-// The contact of two spheres, sphere_sphere() followed by contact_force(), for kSpherePairLanes
+// The contact of two spheres, sphere_sphere() followed by contact_force(), for kPairLanes
 // pairs at once. A touching pair is a long dependency chain (a square root, a division, the
 // tangent-plane rotation, the Coulomb cap) with branches that the drum's sliding contacts make
 // unpredictable; here the branches become selects and the pairs advance side by side in SIMD
@@ -15,10 +15,10 @@
 
 namespace drumroll::dem {
 
-inline constexpr int kSpherePairLanes = 8;
+inline constexpr int kPairLanes = 8;
 
-struct SpherePairLanes {
-  static constexpr int W = kSpherePairLanes;
+struct PairLanes {
+  static constexpr int W = kPairLanes;
   // In: both grains (position, bounding radius, velocity and spin at t(n+1/2), the same
   // predicted at t(n+1), inverse mass) and the pair's history (spring, C_n or 0 if not yet set).
   double xi[3][W], xj[3][W], ri[W], rj[W];
@@ -26,7 +26,10 @@ struct SpherePairLanes {
   double vi_end[3][W], wi_end[3][W], vj_end[3][W], wj_end[3][W];
   double inv_mi[W], inv_mj[W];
   double spring[3][W], damping[W];
-  // Out: whether the spheres overlap; if so the force on i, the torques it exerts about each
+  // In for solve_pairs_at_contacts only: whether the pair touches, and if so its normal (from j
+  // into i), contact point and overlap (overlap is an output of solve_sphere_pairs).
+  double normal[3][W], point[3][W];
+  // Out: whether the spheres overlap (solve_sphere_pairs); if so the force on i, the torques it exerts about each
   // centre (arm x force: i receives +torque_i, j receives -torque_j), the step's losses, and
   // the history to keep (spring is updated in place, damping set).
   std::int64_t touching[W];  // 1 if the spheres overlap, else 0 (a bool lane would stop the vectoriser)
@@ -37,26 +40,37 @@ struct SpherePairLanes {
 
 // All lanes of p (a fixed count vectorises; lanes the caller did not fill hold stale inputs and
 // their outputs are ignored). dt: the step over which the spring is integrated and the losses
-// are counted (contact_force's dt).
-inline void solve_sphere_pairs(const ContactLaw& law, double dt, SpherePairLanes& p) {
+// are counted (contact_force's dt). kSpheres: the geometry from the centres and radii, else
+// given.
+template <bool kSpheres>
+inline void solve_pairs(const ContactLaw& law, double dt, PairLanes& p) {
   const double k_n = law.k_n, k_t = law.k_t, mu = law.friction;
   const double zeta = law.damping_ratio, tangential_ratio = law.tangential_damping_ratio;
   // The clipped law floors the normal force at zero; the unclipped one never reaches this floor.
   const double floor = law.clip_attractive ? 0.0 : -std::numeric_limits<double>::infinity();
 #pragma omp simd
-  for (int l = 0; l < SpherePairLanes::W; ++l) {
-    // sphere_sphere: the normal points from j to i, the contact point mid-overlap.
-    const double dx = p.xi[0][l] - p.xj[0][l], dy = p.xi[1][l] - p.xj[1][l], dz = p.xi[2][l] - p.xj[2][l];
-    const double sum = p.ri[l] + p.rj[l];
-    const double dist2 = dx * dx + dy * dy + dz * dz;
-    const bool touching = dist2 < sum * sum && dist2 != 0.0;
-    // A lane that does not touch still runs the arithmetic (on a safe distance); its results
+  for (int l = 0; l < PairLanes::W; ++l) {
+    // A lane that does not touch still runs the arithmetic (on a safe geometry); its results
     // are not used.
-    const double dist = std::sqrt(touching ? dist2 : 1.0);
-    const double nx = dx / dist, ny = dy / dist, nz = dz / dist;
-    const double overlap = sum - dist;
-    const double reach = p.ri[l] - 0.5 * overlap;
-    const double px = p.xi[0][l] - reach * nx, py = p.xi[1][l] - reach * ny, pz = p.xi[2][l] - reach * nz;
+    bool touching;
+    double nx, ny, nz, overlap, px, py, pz;
+    if constexpr (kSpheres) {
+      // sphere_sphere: the normal points from j to i, the contact point mid-overlap.
+      const double dx = p.xi[0][l] - p.xj[0][l], dy = p.xi[1][l] - p.xj[1][l], dz = p.xi[2][l] - p.xj[2][l];
+      const double sum = p.ri[l] + p.rj[l];
+      const double dist2 = dx * dx + dy * dy + dz * dz;
+      touching = dist2 < sum * sum && dist2 != 0.0;
+      const double dist = std::sqrt(touching ? dist2 : 1.0);
+      nx = dx / dist, ny = dy / dist, nz = dz / dist;
+      overlap = sum - dist;
+      const double reach = p.ri[l] - 0.5 * overlap;
+      px = p.xi[0][l] - reach * nx, py = p.xi[1][l] - reach * ny, pz = p.xi[2][l] - reach * nz;
+    } else {
+      touching = p.touching[l] != 0;
+      nx = p.normal[0][l], ny = p.normal[1][l], nz = p.normal[2][l];
+      overlap = p.overlap[l];
+      px = p.point[0][l], py = p.point[1][l], pz = p.point[2][l];
+    }
     const double aix = px - p.xi[0][l], aiy = py - p.xi[1][l], aiz = pz - p.xi[2][l];
     const double ajx = px - p.xj[0][l], ajy = py - p.xj[1][l], ajz = pz - p.xj[2][l];
 
@@ -122,5 +136,8 @@ inline void solve_sphere_pairs(const ContactLaw& law, double dt, SpherePairLanes
     p.spring[0][l] = sx, p.spring[1][l] = sy, p.spring[2][l] = sz;
   }
 }
+
+inline void solve_sphere_pairs(const ContactLaw& law, double dt, PairLanes& p) { solve_pairs<true>(law, dt, p); }
+inline void solve_pairs_at_contacts(const ContactLaw& law, double dt, PairLanes& p) { solve_pairs<false>(law, dt, p); }
 
 }  // namespace drumroll::dem

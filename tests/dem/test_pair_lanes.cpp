@@ -169,7 +169,8 @@ namespace {
 // A cloud of spheres in free space on a jittered lattice, a little wider than touching, with
 // random velocities: within a few hundred steps pairs collide, stick, slide and come apart.
 // With `with_superquadric` one super-quadric rests far from it, which sends the whole world
-// through the one-pass loop of mixed shapes (scalar contact law) instead of the sphere lanes.
+// through the loop of mixed shapes (screening pass, then the law in lanes on given geometries)
+// instead of the sphere loop.
 EnergyTotals collide_cloud(bool with_superquadric) {
   const double r = 0.6e-3;
   Particles p;
@@ -205,15 +206,15 @@ EnergyTotals collide_cloud(bool with_superquadric) {
 
 }  // namespace
 
-TEST_CASE("A sphere bed loses the same energy through the lanes as through the scalar law", "[dem]") {
-  // The lanes' results reach the grains through the pair loop's own bookkeeping (the spring
-  // released when a contact opens, the halves of each loss): the two paths must agree channel by
+TEST_CASE("A sphere bed loses the same energy through the sphere loop as through the mixed-shape loop", "[dem]") {
+  // The lanes' results reach the grains through each loop's own bookkeeping (the spring
+  // released when a contact opens, the halves of each loss): the two loops must agree channel by
   // channel. They differ only by round-off, which the collisions amplify over the run.
-  const EnergyTotals lanes = collide_cloud(false), scalar = collide_cloud(true);
-  INFO("sliding " << lanes.dissipated[kSlidingPP] << " vs " << scalar.dissipated[kSlidingPP] << " J");
-  CHECK(scalar.dissipated[kSlidingPP] > 0.05 * scalar.dissipated_total());  // contacts slid and opened
+  const EnergyTotals lanes = collide_cloud(false), mixed = collide_cloud(true);
+  INFO("sliding " << lanes.dissipated[kSlidingPP] << " vs " << mixed.dissipated[kSlidingPP] << " J");
+  CHECK(mixed.dissipated[kSlidingPP] > 0.05 * mixed.dissipated_total());  // contacts slid and opened
   for (int c : {kNormalDashpotPP, kTangentialDashpotPP, kSlidingPP})
-    CHECK(lanes.dissipated[c] == Approx(scalar.dissipated[c]).epsilon(1e-6));
-  CHECK(lanes.kinetic_translational == Approx(scalar.kinetic_translational).epsilon(1e-6));
-  CHECK(lanes.kinetic_rotational == Approx(scalar.kinetic_rotational).epsilon(1e-6));
+    CHECK(lanes.dissipated[c] == Approx(mixed.dissipated[c]).epsilon(1e-6));
+  CHECK(lanes.kinetic_translational == Approx(mixed.kinetic_translational).epsilon(1e-6));
+  CHECK(lanes.kinetic_rotational == Approx(mixed.kinetic_rotational).epsilon(1e-6));
 }

@@ -41,6 +41,11 @@ struct GrainSums {
 
 // How many live pairs ahead the second pass fetches histories, enough to cover a miss.
 constexpr std::size_t kPrefetchAhead = 8;
+// How many candidates ahead the mixed loop's screening fetches the partner (its prepared body,
+// three cache lines, and position) and the warm start. The screening waits on these loads, not
+// on arithmetic: fetched ahead, the paper scene's pair phase took 6.1 s instead of 6.8-7.0 s
+// (one thread, 200 steps after release, interleaved runs; with the force pass's fetches below).
+constexpr std::int32_t kScreenAhead = 8;
 
 struct PairRef {
   std::int32_t i, k;  // grain i and its list entry k
@@ -193,11 +198,20 @@ void World::compute_pair_contacts(double dt_history) {
     static thread_local std::vector<ContactGeometry> job_geometry;
     live.clear();
     jobs.clear();
+    const std::int32_t entries = static_cast<std::int32_t>(nlist_.entries());
     for (std::int64_t i = first; i < end; ++i) {
       const bool sphere_i = pr.shape[i] == ShapeKind::Sphere;
       const Vec3 xi = s.x[i];
       const double ri = pr.bound_radius[i];
       for (std::int32_t k = nlist_.start[i]; k < nlist_.start[i + 1]; ++k) {
+        if (k + kScreenAhead < entries) {
+          const char* body = reinterpret_cast<const char*>(&sq_bodies_[nlist_.partner[k + kScreenAhead]]);
+          __builtin_prefetch(body);
+          __builtin_prefetch(body + 64);
+          __builtin_prefetch(body + 128);
+          __builtin_prefetch(&s.x[nlist_.partner[k + kScreenAhead]]);
+          __builtin_prefetch(&pair_warm_[k + kScreenAhead]);
+        }
         const std::int32_t j = nlist_.partner[k];
         const bool sphere_j = pr.shape[j] == ShapeKind::Sphere;
         LivePair e{static_cast<std::int32_t>(i), k, -1, false, {}};
@@ -239,6 +253,15 @@ void World::compute_pair_contacts(double dt_history) {
       const int m = static_cast<int>(std::min<std::size_t>(kPairLanes, live.size() - e0));
       for (int l = 0; l < m; ++l) {
         const LivePair& e = live[e0 + l];
+        if (e0 + l + kPrefetchAhead < live.size()) {  // what the pair ahead will read and write
+          const LivePair& ahead = live[e0 + l + kPrefetchAhead];
+          const std::int32_t ja = nlist_.partner[ahead.k];
+          __builtin_prefetch(&pair_history_[ahead.k]);
+          __builtin_prefetch(&s.f[ja], 1);
+          __builtin_prefetch(&s.torque[ja], 1);
+          __builtin_prefetch(&s.v_end[ja]);
+          __builtin_prefetch(&s.omega_end[ja]);
+        }
         const bool job = e.job >= 0;
         const ContactGeometry& g = job ? job_geometry[e.job] : e.geometry;
         load_lane(lanes, l, s, pr, e.i, nlist_.partner[e.k], pair_history_[e.k]);

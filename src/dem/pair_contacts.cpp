@@ -25,6 +25,7 @@
 #include "dem/contact_force.hpp"
 #include "dem/sphere_geometry.hpp"
 #include "dem/pair_lanes.hpp"
+#include "dem/run_blocks.hpp"
 #include "dem/superquadric_contact.hpp"
 #include "dem/superquadric_pair_lanes.hpp"
 #include "dem/world.hpp"
@@ -302,30 +303,50 @@ void World::compute_pair_contacts(double dt_history) {
     if (only_spheres) sphere_range(first, end);
     else mixed_range(first, end, failures);
   };
-  // Each thread takes one block of consecutive runs, the blocks holding about equal numbers of
-  // candidates, rather than runs handed out as threads come free: its runs are then the grains
-  // the integrator's static split gives the same thread, which stay in that core's cache (with
-  // runs handed out dynamically the integration took 1.4 s instead of 1.0 s, 2000 drum steps).
+  // Each thread owns one block of consecutive runs per phase rather than taking runs as it
+  // comes free: its runs are then the grains the integrator's static split gives the same
+  // thread, which stay in that core's cache (with runs handed out dynamically the integration
+  // took 1.4 s instead of 1.0 s, 2000 drum steps). The blocks hold about equal shares of the time
+  // each run took at the last step (smoothed), or, with no such times yet, of candidates: a run's
+  // cost is not proportional to its candidates (touching super-quadric pairs cost far more than
+  // the rest). A thread done with its block takes what is left of the others from their ends
+  // (run_blocks.hpp). Split by candidates alone, the two threads of the paper scene waited for
+  // each other ~15 % of the pair phase. Which thread evaluates a run changes no sum.
   auto first_entry_of_run = [&](std::int64_t r) { return nlist_.start[nlist_.slab_start[std::min(slabs, r * run)]]; };
-  auto first_run_of_thread = [&](int t, int threads) {
+  for (auto& seconds : run_seconds_)
+    if (static_cast<std::int64_t>(seconds.size()) != runs) seconds.assign(runs, 0.0);
+  std::vector<double>(&cost)[2] = run_cost_prefix_;
+  for (int phase = 0; phase < 2; ++phase) {
+    cost[phase].resize(runs + 1);
+    cost[phase][0] = 0;
+    for (std::int64_t r = 0; r < runs; ++r) cost[phase][r + 1] = cost[phase][r] + run_seconds_[phase][r];
+    if (!(cost[phase][runs] > 0))  // no times yet: candidates
+      for (std::int64_t r = 0; r <= runs; ++r) cost[phase][r] = static_cast<double>(first_entry_of_run(r));
+  }
+  auto first_run_of_thread = [&](int t, int threads, int phase) {
     if (t == threads) return runs;
-    const std::int64_t target = static_cast<std::int64_t>(nlist_.entries()) * t / threads;
-    std::int64_t lo = 0, hi = runs;  // the first run whose candidates start at or past target
-    while (lo < hi) {
-      const std::int64_t mid = (lo + hi) / 2;
-      if (first_entry_of_run(mid) < target) lo = mid + 1;
-      else hi = mid;
-    }
-    return lo;
+    const double target = cost[phase][runs] * t / threads;
+    // the first run whose preceding runs' cost reaches target
+    return static_cast<std::int64_t>(std::lower_bound(cost[phase].begin(), cost[phase].begin() + runs, target) -
+                                     cost[phase].begin());
   };
+  for (RunBlocks& blocks : run_blocks_) blocks.reset(omp_get_max_threads());
   std::int64_t failures = 0;
 #pragma omp parallel reduction(+ : failures)
   {
     const int t = omp_get_thread_num(), threads = omp_get_num_threads();
-    const std::int64_t r0 = first_run_of_thread(t, threads), r1 = first_run_of_thread(t + 1, threads);
-    for (std::int64_t r = r0; r < r1; ++r) evaluate_run(r, 0, failures);
+    for (int phase = 0; phase < 2; ++phase)
+      run_blocks_[phase].set(t, first_run_of_thread(t, threads, phase), first_run_of_thread(t + 1, threads, phase));
+    for (int phase = 0; phase < 2; ++phase) {
 #pragma omp barrier
-    for (std::int64_t r = r0; r < r1; ++r) evaluate_run(r, 1, failures);
+      for (std::int64_t r; (r = run_blocks_[phase].take(t)) >= 0;) {
+        const double start = omp_get_wtime();
+        evaluate_run(r, phase, failures);
+        const double took = omp_get_wtime() - start;
+        double& seconds = run_seconds_[phase][r];
+        seconds = seconds > 0 ? 0.5 * (seconds + took) : took;
+      }
+    }
   }
   sq_failures_ += failures;
 }

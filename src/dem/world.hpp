@@ -13,6 +13,7 @@
 #include "dem/neighbor_list.hpp"
 #include "dem/particles.hpp"
 #include "dem/profile.hpp"
+#include "dem/run_blocks.hpp"
 #include "dem/superquadric_contact.hpp"
 #include "dem/wall.hpp"
 #include "restart/state_archive.hpp"
@@ -123,6 +124,10 @@ class World {
   // compute_forces runs before the wall pass, which uses them too): the grain prepared for
   // contact tests (rotation matrix, reciprocals; each grain is in about a dozen pairs).
   std::vector<SqBody> sq_bodies_;
+  // Per run of slabs and phase of the pair pass, the time its evaluation took (smoothed over
+  // steps), and scratch for their running sums: what the threads' shares are balanced on.
+  std::vector<double> run_seconds_[2], run_cost_prefix_[2];
+  RunBlocks run_blocks_[2];
   bool has_superquadrics_ = false;
   std::atomic<std::int64_t> sq_failures_{0};
 

@@ -50,3 +50,55 @@ angular_velocity = [0, 30, 0]
   CHECK(a.world->walls()[1].torque == b.world->walls()[1].torque);
   CHECK(a.world->energy().dissipated_total() == b.world->energy().dissipated_total());
 }
+
+TEST_CASE("super-quadrics: 1, 2 and 3 threads give bitwise identical trajectories", "[dem]") {
+  // The pair pass hands runs of slabs to threads by their last cost and lets a thread that is
+  // done take others' runs: which thread evaluates a run must not matter.
+  const char* toml = R"(
+[simulation]
+dt_fraction = 0.15
+gravity = [0, -100, 0]  # ten g: the bed forms within the test's time
+[particles]
+shape = "superquadric"
+count = 300
+major_axis_min = 0.8e-3
+major_axis_max = 1.6e-3
+seed = 3
+region_min = [-0.005, 0.0, -0.005]
+region_max = [0.005, 0.04, 0.005]
+settle_time = 0.0
+[[wall]]
+type = "plane"
+normal = [0, 1, 0]
+[[wall]]
+type = "cylinder"
+origin = [0, 0.03, 0]
+axis = [0, 1, 0]
+radius = 0.0075
+length = 0.08
+capped = false
+angular_velocity = [0, 30, 0]
+)";
+  auto trajectory = [&](int threads) {
+    omp_set_num_threads(threads);
+    Scene scene = test::scene_from(toml);
+    test::run_for(*scene.world, 0.03);
+    omp_set_num_threads(2);
+    return scene;
+  };
+  Scene a = trajectory(1);
+  for (int threads : {2, 3}) {
+    Scene b = trajectory(threads);
+    const auto& pa = a.world->particles();
+    const auto& pb = b.world->particles();
+    REQUIRE(pa.size() == pb.size());
+    std::size_t same = 0;
+    for (std::size_t i = 0; i < pa.size(); ++i)
+      same += pa.state.x[i] == pb.state.x[i] && pa.state.q[i].coeffs() == pb.state.q[i].coeffs() &&
+              pa.state.omega[i] == pb.state.omega[i] && pa.props.id[i] == pb.props.id[i];
+    CHECK(same == pa.size());
+    CHECK(a.world->energy().dissipated_total() == b.world->energy().dissipated_total());
+    CHECK(a.world->pair_contacts() == b.world->pair_contacts());
+  }
+  CHECK(a.world->pair_contacts() > 50);  // the bed touches: the pair pass did work
+}

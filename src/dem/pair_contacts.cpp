@@ -310,8 +310,9 @@ void World::compute_pair_contacts(double dt_history) {
   // each run took at the last step (smoothed), or, with no such times yet, of candidates: a run's
   // cost is not proportional to its candidates (touching super-quadric pairs cost far more than
   // the rest). A thread done with its block takes what is left of the others from their ends
-  // (run_blocks.hpp). Split by candidates alone, the two threads of the paper scene waited for
-  // each other ~15 % of the pair phase. Which thread evaluates a run changes no sum.
+  // (run_blocks.hpp). Split by candidates alone, the two threads of the paper scene waited at
+  // the phases' ends 0.45 and 0.61 s of a 5.95 s pair phase (400 steps after release), against
+  // 0.23 and 0.11 s of a 5.82 s one so split. Which thread evaluates a run changes no sum.
   auto first_entry_of_run = [&](std::int64_t r) { return nlist_.start[nlist_.slab_start[std::min(slabs, r * run)]]; };
   for (auto& seconds : run_seconds_)
     if (static_cast<std::int64_t>(seconds.size()) != runs) seconds.assign(runs, 0.0);

@@ -7,6 +7,32 @@
 
 using namespace drumroll;
 
+namespace {
+
+// The scene of `toml` run for `duration` on `threads` threads.
+Scene trajectory(const char* toml, int threads, double duration) {
+  omp_set_num_threads(threads);
+  Scene scene = test::scene_from(toml);
+  test::run_for(*scene.world, duration);
+  omp_set_num_threads(2);
+  return scene;
+}
+
+// How many grains have the same position, velocity, spin, orientation and id in both, in every bit.
+std::size_t grains_alike(const Scene& a, const Scene& b) {
+  const auto& pa = a.world->particles();
+  const auto& pb = b.world->particles();
+  REQUIRE(pa.size() == pb.size());
+  std::size_t same = 0;
+  for (std::size_t i = 0; i < pa.size(); ++i)
+    same += pa.state.x[i] == pb.state.x[i] && pa.state.v[i] == pb.state.v[i] &&
+            pa.state.omega[i] == pb.state.omega[i] && pa.state.q[i].coeffs() == pb.state.q[i].coeffs() &&
+            pa.props.id[i] == pb.props.id[i];
+  return same;
+}
+
+}  // namespace
+
 TEST_CASE("results for 1 and 2 threads are bitwise identical", "[dem]") {
   const char* toml = R"(
 [simulation]
@@ -30,22 +56,8 @@ length = 0.06
 capped = false
 angular_velocity = [0, 30, 0]
 )";
-  auto trajectory = [&](int threads) {
-    omp_set_num_threads(threads);
-    Scene scene = test::scene_from(toml);
-    test::run_for(*scene.world, 0.05);
-    omp_set_num_threads(2);
-    return scene;
-  };
-  Scene a = trajectory(1), b = trajectory(2);
-  const auto& pa = a.world->particles();
-  const auto& pb = b.world->particles();
-  REQUIRE(pa.size() == pb.size());
-  std::size_t same = 0;
-  for (std::size_t i = 0; i < pa.size(); ++i)
-    same += pa.state.x[i] == pb.state.x[i] && pa.state.v[i] == pb.state.v[i] &&
-            pa.state.omega[i] == pb.state.omega[i] && pa.props.id[i] == pb.props.id[i];
-  CHECK(same == pa.size());
+  Scene a = trajectory(toml, 1, 0.05), b = trajectory(toml, 2, 0.05);
+  CHECK(grains_alike(a, b) == a.world->particles().size());
   CHECK(a.world->walls()[1].force == b.world->walls()[1].force);
   CHECK(a.world->walls()[1].torque == b.world->walls()[1].torque);
   CHECK(a.world->energy().dissipated_total() == b.world->energy().dissipated_total());
@@ -79,24 +91,10 @@ length = 0.08
 capped = false
 angular_velocity = [0, 30, 0]
 )";
-  auto trajectory = [&](int threads) {
-    omp_set_num_threads(threads);
-    Scene scene = test::scene_from(toml);
-    test::run_for(*scene.world, 0.03);
-    omp_set_num_threads(2);
-    return scene;
-  };
-  Scene a = trajectory(1);
+  Scene a = trajectory(toml, 1, 0.03);
   for (int threads : {2, 3}) {
-    Scene b = trajectory(threads);
-    const auto& pa = a.world->particles();
-    const auto& pb = b.world->particles();
-    REQUIRE(pa.size() == pb.size());
-    std::size_t same = 0;
-    for (std::size_t i = 0; i < pa.size(); ++i)
-      same += pa.state.x[i] == pb.state.x[i] && pa.state.q[i].coeffs() == pb.state.q[i].coeffs() &&
-              pa.state.omega[i] == pb.state.omega[i] && pa.props.id[i] == pb.props.id[i];
-    CHECK(same == pa.size());
+    Scene b = trajectory(toml, threads, 0.03);
+    CHECK(grains_alike(a, b) == a.world->particles().size());
     CHECK(a.world->energy().dissipated_total() == b.world->energy().dissipated_total());
     CHECK(a.world->pair_contacts() == b.world->pair_contacts());
   }

@@ -28,14 +28,22 @@ struct WallCandidate {
   std::int32_t feature = 0;  // cylinder part, or triangle index of a mesh
 };
 
+// Where a super-quadric's point farthest from a cylinder's axis was at the last step, to start
+// this step's search near it (superquadric_contact.cpp): its radial direction as u + offset w,
+// u the grain centre's outward radial direction and w = axis x u (so it follows the grain round
+// the axis), and the offset's change over that step (zero if not known).
+struct CylinderSideWarmStart {
+  double offset = 0, drift = 0;
+  bool known = false;
+};
+
 // Particle-wall candidates, CSR by particle, ordered by (wall, feature) within a particle.
 struct WallContactList {
   std::vector<std::int32_t> start;         // N + 1
   std::vector<WallCandidate> candidate;
   std::vector<ContactHistory> history;
-  // Per candidate, a super-quadric's contact with a cylinder side: the outward radial direction
-  // of last step's contact (world frame), zero if none; it warm-starts this step's support.
-  std::vector<Vec3> support_direction;
+  // Per candidate, where a super-quadric's contact with a cylinder side was at the last step.
+  std::vector<CylinderSideWarmStart> support_warm;
   std::vector<std::vector<Vec3>> key_at_build;  // [wall][particle]: Wall::gap_key at build
 };
 

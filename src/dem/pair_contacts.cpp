@@ -210,33 +210,34 @@ void World::compute_pair_contacts(double dt_history) {
           __builtin_prefetch(body);
           __builtin_prefetch(body + 64);
           __builtin_prefetch(body + 128);
-          __builtin_prefetch(&s.x[nlist_.partner[k + kScreenAhead]]);
+          __builtin_prefetch(&s.v[nlist_.partner[k + kScreenAhead]]);
+          __builtin_prefetch(&s.omega[nlist_.partner[k + kScreenAhead]]);
           __builtin_prefetch(&pair_warm_[k + kScreenAhead]);
         }
         const std::int32_t j = nlist_.partner[k];
-        const bool sphere_j = pr.shape[j] == ShapeKind::Sphere;
+        const SqBody& body_j = sq_bodies_[j];  // its centre and bounding radius: those of s and pr
         LivePair e{static_cast<std::int32_t>(i), k, -1, false, {}};
-        if (sphere_i && sphere_j) {
-          e.touching = sphere_sphere(xi, ri, s.x[j], pr.bound_radius[j], e.geometry);
+        if (sphere_i && body_j.sphere) {
+          e.touching = sphere_sphere(xi, ri, body_j.centre, body_j.bound, e.geometry);
         } else {
           SuperquadricWarmStart& warm = pair_warm_[k];
-          const double reach = ri + pr.bound_radius[j];
+          const double reach = ri + body_j.bound;
           Vec3 x = Vec3::Zero();
           double lambda = 1.0;
-          if ((s.x[j] - xi).squaredNorm() >= reach * reach) {
+          if ((body_j.centre - xi).squaredNorm() >= reach * reach) {
             // Bounding spheres apart. The slack is not kept up to date meanwhile, so it is
             // void; the bound it would take from the spheres is ~0 where they start to overlap.
             if (warm.slack != 0) warm.slack = 0;
           } else if (warm.slack > 0 &&
                      (warm.slack -= separation_loss({xi, s.v[i], s.omega[i], ri},
-                                                    {s.x[j], s.v[j], s.omega[j], pr.bound_radius[j]}, dt)) > 0) {
+                                                    {body_j.centre, s.v[j], s.omega[j], body_j.bound}, dt)) > 0) {
             // known to be apart: no solve while the margin lasts
-          } else if (const SqScreen screen = screen_superquadric_pair(sq_bodies_[i], sq_bodies_[j], warm, x, lambda);
-                     screen == SqScreen::Warm && !sphere_i && !sphere_j) {
+          } else if (const SqScreen screen = screen_superquadric_pair(sq_bodies_[i], body_j, warm, x, lambda);
+                     screen == SqScreen::Warm && !sphere_i && !body_j.sphere) {
             e.job = static_cast<std::int32_t>(jobs.size());
             jobs.push_back({static_cast<std::int32_t>(i), j, &warm, x, lambda});
           } else if (screen != SqScreen::Apart) {
-            const SqResult res = solve_superquadric_pair(sq_bodies_[i], sq_bodies_[j], warm, screen, x, lambda, e.geometry);
+            const SqResult res = solve_superquadric_pair(sq_bodies_[i], body_j, warm, screen, x, lambda, e.geometry);
             failures += (res == SqResult::Failed);
             e.touching = res == SqResult::Touching;
           }
@@ -262,6 +263,9 @@ void World::compute_pair_contacts(double dt_history) {
           __builtin_prefetch(&s.torque[ja], 1);
           __builtin_prefetch(&s.v_end[ja]);
           __builtin_prefetch(&s.omega_end[ja]);
+          __builtin_prefetch(&diss[kNormalDashpotPP][ja], 1);
+          __builtin_prefetch(&diss[kTangentialDashpotPP][ja], 1);
+          __builtin_prefetch(&diss[kSlidingPP][ja], 1);
         }
         const bool job = e.job >= 0;
         const ContactGeometry& g = job ? job_geometry[e.job] : e.geometry;

@@ -396,7 +396,7 @@ SqResult superquadric_plane(const SqBody& a, const Vec3& origin, const Vec3& nor
 
 namespace {
 SqResult cylinder_side_from(const SqBody& a, const Vec3& origin, const Vec3& axis, double radius,
-                            double half_length, ContactGeometry& g, const Vec3& start_direction) {
+                            double half_length, ContactGeometry& g, CylinderSideWarmStart& warm) {
   // The grain's point farthest from the axis has a radial outward normal: iterate the support
   // point in the radial direction through the current estimate (converges in a few steps for a
   // grain much smaller than the cylinder).
@@ -407,12 +407,21 @@ SqResult cylinder_side_from(const SqBody& a, const Vec3& origin, const Vec3& axi
   Vec3 rad = radial_of(a.centre);
   // A grain whose centre is outside the shell (one that left an open tube past its rim) does
   // not touch its inside.
-  if (rad.norm() + a.bound <= radius || rad.norm() >= radius) return SqResult::Apart;
+  if (rad.norm() + a.bound <= radius || rad.norm() >= radius) {
+    warm = CylinderSideWarmStart{};
+    return SqResult::Apart;
+  }
   if (rad.squaredNorm() == 0) rad = axis.unitOrthogonal();
-  // Last step's direction, still radial after the container turned a little, is far closer to
-  // the fixed point than the direction through the centre.
-  const Vec3 start = start_direction - start_direction.dot(axis) * axis;
-  Vec3 e = start.squaredNorm() > 0.5 ? start.normalized() : rad.normalized(), s = a.centre;
+  const Vec3 u_centre = rad.normalized(), w_centre = axis.cross(u_centre);
+  // Start from last step's direction placed relative to the centre's radial direction, so that
+  // it has moved round the axis with the grain, and moved on by its drift of the last step (what
+  // the grain's turning about its centre does to it changes little from step to step). At
+  // t = 0.6 s of the paper scene, kept in the world frame, the start was 1e-5 rad off: 2 support
+  // points per contact (3.2 with the grains near the wall but not on it starting cold), so
+  // placed and moved on, 1e-9 rad: one.
+  const bool warm_start = warm.known && std::abs(warm.offset) < 0.5;
+  const double offset = warm_start ? warm.offset + warm.drift : 0.0;
+  Vec3 e = (u_centre + offset * w_centre).normalized(), s = a.centre;
   for (int it = 0; it < 8; ++it) {
     s = a.centre + a.rotation * superquadric_support(a.half_axes, a.n, a.rotation.transpose() * e);
     const Vec3 next = radial_of(s).normalized();
@@ -421,6 +430,10 @@ SqResult cylinder_side_from(const SqBody& a, const Vec3& origin, const Vec3& axi
     e = next;
     if (done) break;
   }
+  // Kept whether or not the grain touches: one within reach of the wall but not on it would
+  // otherwise start cold at every step.
+  const double found = e.dot(w_centre) / e.dot(u_centre);
+  warm = {found, warm_start ? found - warm.offset : 0.0, true};
   const double rho = radial_of(s).norm();
   const double depth = rho - radius;
   if (depth <= 0 || std::abs((s - origin).dot(axis)) > half_length) return SqResult::Apart;
@@ -432,10 +445,9 @@ SqResult cylinder_side_from(const SqBody& a, const Vec3& origin, const Vec3& axi
 }  // namespace
 
 SqResult superquadric_cylinder_side(const SqBody& a, const Vec3& origin, const Vec3& axis, double radius,
-                                    double half_length, ContactGeometry& g, Vec3* warm) {
-  const SqResult r = cylinder_side_from(a, origin, axis, radius, half_length, g, warm ? *warm : Vec3::Zero());
-  if (warm) *warm = r == SqResult::Touching ? Vec3(-g.normal) : Vec3::Zero();
-  return r;
+                                    double half_length, ContactGeometry& g, CylinderSideWarmStart* warm) {
+  CylinderSideWarmStart scratch;
+  return cylinder_side_from(a, origin, axis, radius, half_length, g, warm ? *warm : scratch);
 }
 
 SqResult superquadric_cylinder_cap(const SqBody& a, const Vec3& origin, const Vec3& axis, double radius,

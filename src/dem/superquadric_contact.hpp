@@ -21,6 +21,7 @@
 #include <algorithm>
 
 #include "dem/contact_geometry.hpp"
+#include "dem/contact_lists.hpp"
 #include "dem/math.hpp"
 #include "dem/particles.hpp"
 #include "dem/triangle_mesh.hpp"
@@ -28,20 +29,23 @@
 namespace drumroll::dem {
 
 // A grain prepared for contact tests. The reciprocals are taken once here: a pair's solve
-// evaluates its shape function about four times, each needing 1/a_i and 1/n.
-struct SqBody {
+// evaluates its shape function about four times, each needing 1/a_i and 1/n. Three cache lines,
+// aligned: the pair screening fetches a partner's lines ahead and reads its centre, bounding
+// radius and kind from the first, not from three particle arrays (a line each).
+struct alignas(64) SqBody {
   SqBody() = default;
   SqBody(const Vec3& c, const Mat3& r, const Vec3& h, double blockiness, double bound_radius, bool is_sphere)
-      : centre(c), rotation(r), half_axes(h), inv_half_axes(h.cwiseInverse()), n(blockiness), inv_n(1.0 / blockiness),
-        bound(bound_radius), sphere(is_sphere) {}
+      : centre(c), bound(bound_radius), sphere(is_sphere), rotation(r), half_axes(h), inv_half_axes(h.cwiseInverse()),
+        n(blockiness), inv_n(1.0 / blockiness) {}
   Vec3 centre = Vec3::Zero();
+  double bound = 0;  // bounding radius
+  bool sphere = false;
   Mat3 rotation = Mat3::Identity();  // body -> world
   Vec3 half_axes = Vec3::Ones();
   Vec3 inv_half_axes = Vec3::Ones();
   double n = 2, inv_n = 0.5;
-  double bound = 0;  // bounding radius
-  bool sphere = false;
 };
+static_assert(sizeof(SqBody) == 192);
 
 inline SqBody superquadric_body(const Particles& p, std::size_t i) {
   return SqBody(p.state.x[i], p.state.q[i].toRotationMatrix(), p.props.half_axes[i], p.props.blockiness[i],
@@ -147,11 +151,10 @@ constexpr double kTrustedExit = 3e-3;
 double superquadric_exit_distance(const SqBody& b, const Vec3& x0, const Vec3& dir, double g0, const Vec3& grad0,
                                   double curv = 0.0, bool trust_guess = false);
 SqResult superquadric_plane(const SqBody& a, const Vec3& origin, const Vec3& normal, ContactGeometry& g);
-// warm (optional, in/out): the outward radial direction of the contact found last step, zero if
-// none; the support iteration starts there (two support points instead of about five) and
-// leaves this step's direction, or zero when apart.
+// warm (optional, in/out): the support iteration starts from it and leaves in it where this
+// step's farthest point is, touching or not, or "not known" when the grain is out of reach.
 SqResult superquadric_cylinder_side(const SqBody& a, const Vec3& origin, const Vec3& axis, double radius,
-                                    double half_length, ContactGeometry& g, Vec3* warm = nullptr);
+                                    double half_length, ContactGeometry& g, CylinderSideWarmStart* warm = nullptr);
 SqResult superquadric_cylinder_cap(const SqBody& a, const Vec3& origin, const Vec3& axis, double radius,
                                    double half_length, int side, ContactGeometry& g);
 // Two-sided triangle; `where` reports the region the contact lies in (for shared-feature rules).

@@ -88,7 +88,7 @@ void World::build_wall_candidates(const std::vector<std::int32_t>& old_of_new) {
   for (std::size_t t = 0; t < local.size(); ++t)
     std::copy(local[t].begin(), local[t].end(), wall_list_.candidate.begin() + wall_list_.start[block[t]]);
   wall_list_.history.assign(wall_list_.candidate.size(), ContactHistory{});
-  wall_list_.support_direction.assign(wall_list_.candidate.size(), Vec3::Zero());
+  wall_list_.support_warm.assign(wall_list_.candidate.size(), CylinderSideWarmStart{});
 
   if (old.history.empty()) return;
 #pragma omp parallel for schedule(static)
@@ -99,7 +99,7 @@ void World::build_wall_candidates(const std::vector<std::int32_t>& old_of_new) {
       for (std::int32_t ko = old.start[o]; ko < old.start[o + 1]; ++ko)
         if (old.candidate[ko].wall == c.wall && old.candidate[ko].feature == c.feature) {
           wall_list_.history[k] = old.history[ko];
-          if (!old.support_direction.empty()) wall_list_.support_direction[k] = old.support_direction[ko];
+          if (!old.support_warm.empty()) wall_list_.support_warm[k] = old.support_warm[ko];
           break;
         }
     }
@@ -185,7 +185,7 @@ void World::wall_contacts_of(std::size_t i, double dt_history, Vec3& f, Vec3& to
       const int side = feature == kCylinderCapLow ? -1 : 1;
       if (feature == kCylinderSide)
         touching = sq ? sq_touching(superquadric_cylinder_side(body, w.pose.origin, axis, R, hl, g,
-                                                               &wall_list_.support_direction[k]))
+                                                               &wall_list_.support_warm[k]))
                       : sphere_cylinder_side(x, r, w.pose.origin, axis, R, hl, g);
       else
         touching = sq ? sq_touching(superquadric_cylinder_cap(body, w.pose.origin, axis, R, hl, side, g))

@@ -97,7 +97,12 @@ void World::save_state(restart::StateArchive& a) const {
     cand[2 * k] = wall_list_.candidate[k].wall, cand[2 * k + 1] = wall_list_.candidate[k].feature;
   a.put_ints(kC + "wall_candidate", cand);
   a.put(kC + "wall_history", history_values(wall_list_.history));
-  a.put(kC + "wall_support_direction", wall_list_.support_direction);
+  std::vector<Vec3> support_warm(wall_list_.support_warm.size());  // three numbers each
+  for (std::size_t k = 0; k < wall_list_.support_warm.size(); ++k) {
+    const CylinderSideWarmStart& w = wall_list_.support_warm[k];
+    support_warm[k] = Vec3(w.offset, w.drift, w.known ? 1.0 : 0.0);
+  }
+  a.put(kC + "wall_support_warm", support_warm);
   for (std::size_t w = 0; w < wall_list_.key_at_build.size(); ++w)
     a.put(kC + "wall_key_at_build." + std::to_string(w), wall_list_.key_at_build[w]);
   a.put(kC + "margins", std::vector<double>{pair_margin_, wall_margin_, pair_growth_, wall_growth_});
@@ -165,10 +170,14 @@ void World::restore_state(const restart::StateArchive& a) {
   for (std::size_t k = 0; k < wall_list_.candidate.size(); ++k)
     wall_list_.candidate[k] = {static_cast<std::int32_t>(cand[2 * k]), static_cast<std::int32_t>(cand[2 * k + 1])};
   wall_list_.history = history_from(a.real_array(kC + "wall_history"), wall_list_.candidate.size(), kC + "wall_history");
-  // Older checkpoints have no warm directions: each such contact starts its support cold once.
-  wall_list_.support_direction = a.reals.count(kC + "wall_support_direction") > 0
-                                     ? a.vec3_array(kC + "wall_support_direction", wall_list_.candidate.size())
-                                     : std::vector<Vec3>(wall_list_.candidate.size(), Vec3::Zero());
+  // Older checkpoints kept other warm starts (a direction) or none: each such contact's search
+  // starts cold once.
+  const std::size_t candidates = wall_list_.candidate.size();
+  wall_list_.support_warm.assign(candidates, CylinderSideWarmStart{});
+  if (a.reals.count(kC + "wall_support_warm") > 0) {
+    const std::vector<Vec3> kept = a.vec3_array(kC + "wall_support_warm", candidates);
+    for (std::size_t k = 0; k < candidates; ++k) wall_list_.support_warm[k] = {kept[k][0], kept[k][1], kept[k][2] != 0.0};
+  }
   wall_list_.key_at_build.assign(walls_.size(), {});
   for (std::size_t w = 0; w < walls_.size(); ++w)
     wall_list_.key_at_build[w] = a.vec3_array(kC + "wall_key_at_build." + std::to_string(w), n);

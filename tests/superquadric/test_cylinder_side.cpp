@@ -78,28 +78,35 @@ TEST_CASE("a warm-started cylinder-side contact ends where the cold start ends",
   for (int t = 0; t < 400; ++t) {
     const test::PaperGrainShape s = test::random_paper_shape(rng);
     const SqBody a = grain_at_wall(rng, s);
-    Vec3 warm = Vec3::Zero();
+    CylinderSideWarmStart warm;
     ContactGeometry g0;
     if (superquadric_cylinder_side(a, kOrigin, kAxis, kRadius, kHalfLength, g0, &warm) != SqResult::Touching) {
-      CHECK(warm == Vec3::Zero());
+      CHECK(warm.known);  // within reach but apart: where its farthest point is, is kept too
       continue;
     }
-    CHECK((warm + g0.normal).norm() == 0.0);  // it keeps the contact's outward direction
+    // It keeps the contact's outward direction, relative to the centre's radial direction.
+    const Vec3 u_centre = radial(a.centre).normalized(), w_centre = kAxis.cross(u_centre);
+    REQUIRE(warm.known);
+    CHECK(((u_centre + warm.offset * w_centre).normalized() + g0.normal).norm() < 1e-15);
     // One step later: moved by a few micrometres and turned by a milliradian; also restarted
-    // from a direction several degrees off (a stale or carried-over warm start).
+    // from a direction several degrees off (a stale or carried-over warm start), and with a
+    // drift far too large.
     const Quat turn(Eigen::AngleAxisd(1e-3, test::random_direction(rng)));
     const SqBody b = body(a.centre + 3e-6 * test::random_direction(rng), turn * s.q, s);
-    ContactGeometry cold, warmed, off;
+    ContactGeometry cold, warmed, off, drifted;
     const SqResult rc = superquadric_cylinder_side(b, kOrigin, kAxis, kRadius, kHalfLength, cold);
-    Vec3 w = warm;
+    CylinderSideWarmStart w = warm;
     const SqResult rw = superquadric_cylinder_side(b, kOrigin, kAxis, kRadius, kHalfLength, warmed, &w);
-    Vec3 w_off = (warm + 0.1 * Vec3(u(rng), u(rng), u(rng))).normalized();
+    CylinderSideWarmStart w_off{warm.offset + 0.1 * u(rng), 0.0, true};
     const SqResult ro = superquadric_cylinder_side(b, kOrigin, kAxis, kRadius, kHalfLength, off, &w_off);
+    CylinderSideWarmStart w_bad{warm.offset, 0.05 * u(rng), true};
+    const SqResult rb = superquadric_cylinder_side(b, kOrigin, kAxis, kRadius, kHalfLength, drifted, &w_bad);
     REQUIRE(rc == rw);
     REQUIRE(rc == ro);
+    REQUIRE(rc == rb);
     if (rc != SqResult::Touching) continue;
     ++compared;
-    for (const ContactGeometry* g : {&warmed, &off}) {
+    for (const ContactGeometry* g : {&warmed, &off, &drifted}) {
       worst_depth = std::max(worst_depth, std::abs(g->overlap - cold.overlap));
       worst_normal = std::max(worst_normal, (g->normal - cold.normal).norm());
     }
@@ -110,16 +117,16 @@ TEST_CASE("a warm-started cylinder-side contact ends where the cold start ends",
   CHECK(worst_normal < 1e-6);
 }
 
-TEST_CASE("a cylinder-side warm start is dropped once the grain leaves the wall", "[superquadric]") {
+TEST_CASE("a cylinder-side warm start is dropped once the grain is out of the wall's reach", "[superquadric]") {
   std::mt19937 rng(47);
   const test::PaperGrainShape s = test::random_paper_shape(rng);
   const SqBody a = grain_at_wall(rng, s);
-  Vec3 warm = Vec3::Zero();
+  CylinderSideWarmStart warm;
   ContactGeometry g;
   REQUIRE(superquadric_cylinder_side(a, kOrigin, kAxis, kRadius, kHalfLength, g, &warm) == SqResult::Touching);
-  REQUIRE(warm.norm() > 0.99);
+  REQUIRE(warm.known);
   const Vec3 inward = -radial(a.centre).normalized();
   const SqBody away = body(a.centre + 2.0 * superquadric_bound_radius(s.half_axes, s.n) * inward, s.q, s);
   CHECK(superquadric_cylinder_side(away, kOrigin, kAxis, kRadius, kHalfLength, g, &warm) == SqResult::Apart);
-  CHECK(warm == Vec3::Zero());
+  CHECK(!warm.known);
 }

@@ -51,6 +51,15 @@ inline void sin_cos(Lanes x, Lanes& s, Lanes& c) {
   constexpr double k6 = 1.0 / 6, k20 = 1.0 / 20, k42 = 1.0 / 42, k72 = 1.0 / 72;
   constexpr double k2 = 0.5, k12 = 1.0 / 12, k30 = 1.0 / 30, k56 = 1.0 / 56, k90 = 1.0 / 90;
   const Lanes x2 = x * x;
+  // Below 1e-3 (a grain turning under 900 rad/s at the paper scene's step) the terms past x^5
+  // and x^4 are under 1e-21: the short forms are as exact and shorten the chain of five turns
+  // (paper scene, integration phase 0.50-0.51 s against 0.53-0.56 s, 200 steps, 1 thread).
+  const LaneBits small = x2 < 1e-6;
+  if (small[0] & small[1] & small[2] & small[3]) {
+    s = x * (1 - x2 * k6 * (1 - x2 * k20));
+    c = 1 - x2 * k2 * (1 - x2 * k12);
+    return;
+  }
   s = x * (1 - x2 * k6 * (1 - x2 * k20 * (1 - x2 * k42 * (1 - x2 * k72))));
   c = 1 - x2 * k2 * (1 - x2 * k12 * (1 - x2 * k30 * (1 - x2 * k56 * (1 - x2 * k90))));
   const LaneBits large = x2 > 0.01;

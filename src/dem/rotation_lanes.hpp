@@ -45,7 +45,7 @@ inline Vec3Lanes rotate_inverse(const QuatLanes& q, const Vec3Lanes& v) {
 
 // sin and cos per lane: a Taylor polynomial, exact to round-off for |x| < 0.1 (a stable DEM step
 // turns a grain by far less); lanes outside that take the library functions.
-inline void sin_cos(Lanes x, Lanes& s, Lanes& c) {
+[[gnu::always_inline]] inline void sin_cos(Lanes x, Lanes& s, Lanes& c) {
   // Horner form with constant reciprocals (a division by a constant is not folded into a
   // multiplication without -ffast-math).
   constexpr double k6 = 1.0 / 6, k20 = 1.0 / 20, k42 = 1.0 / 42, k72 = 1.0 / 72;
@@ -73,7 +73,8 @@ inline void sin_cos(Lanes x, Lanes& s, Lanes& c) {
 // orientation turns by +phi, the body-frame angular momentum L by -phi (dL/dt = L x omega).
 // K is a template argument so the quaternion product touches only the components it changes.
 template <int K>
-void rotate_about_body_axis(QuatLanes& q, Vec3Lanes& L, const Vec3Lanes& inv_inertia, double h) {
+[[gnu::always_inline]] inline void rotate_about_body_axis(QuatLanes& q, Vec3Lanes& L, const Vec3Lanes& inv_inertia,
+                                                          double h) {
   constexpr int a = (K + 1) % 3, b = (K + 2) % 3;
   const Lanes half_phi = (0.5 * h) * L[K] * inv_inertia[K];
   Lanes sh, ch;
@@ -92,18 +93,28 @@ void rotate_about_body_axis(QuatLanes& q, Vec3Lanes& L, const Vec3Lanes& inv_ine
 }
 
 // Torque-free rotation over dt by the splitting x(dt/2) y(dt/2) z(dt) y(dt/2) x(dt/2)
-// (integrator.hpp), renormalised.
+// (integrator.hpp), renormalised, of N groups of four side by side: one group's chain of five
+// dependent turns is too long for the CPU to overlap it with the next group's, so the groups
+// take each turn together. Each group's arithmetic is the same whatever N.
+template <int N>
+[[gnu::always_inline]] inline void free_rotation(QuatLanes* q, Vec3Lanes* L, const Vec3Lanes* const* inv_inertia,
+                                                 double dt) {
+  for (int g = 0; g < N; ++g) rotate_about_body_axis<0>(q[g], L[g], *inv_inertia[g], 0.5 * dt);
+  for (int g = 0; g < N; ++g) rotate_about_body_axis<1>(q[g], L[g], *inv_inertia[g], 0.5 * dt);
+  for (int g = 0; g < N; ++g) rotate_about_body_axis<2>(q[g], L[g], *inv_inertia[g], dt);
+  for (int g = 0; g < N; ++g) rotate_about_body_axis<1>(q[g], L[g], *inv_inertia[g], 0.5 * dt);
+  for (int g = 0; g < N; ++g) rotate_about_body_axis<0>(q[g], L[g], *inv_inertia[g], 0.5 * dt);
+  for (int g = 0; g < N; ++g) {
+    Lanes norm = q[g].w * q[g].w + q[g].v[0] * q[g].v[0] + q[g].v[1] * q[g].v[1] + q[g].v[2] * q[g].v[2];
+    for (int k = 0; k < 4; ++k) norm[k] = std::sqrt(norm[k]);
+    const Lanes inv_norm = 1.0 / norm;
+    q[g].w *= inv_norm;
+    for (int k = 0; k < 3; ++k) q[g].v[k] *= inv_norm;
+  }
+}
 inline void free_rotation(QuatLanes& q, Vec3Lanes& L, const Vec3Lanes& inv_inertia, double dt) {
-  rotate_about_body_axis<0>(q, L, inv_inertia, 0.5 * dt);
-  rotate_about_body_axis<1>(q, L, inv_inertia, 0.5 * dt);
-  rotate_about_body_axis<2>(q, L, inv_inertia, dt);
-  rotate_about_body_axis<1>(q, L, inv_inertia, 0.5 * dt);
-  rotate_about_body_axis<0>(q, L, inv_inertia, 0.5 * dt);
-  Lanes norm = q.w * q.w + q.v[0] * q.v[0] + q.v[1] * q.v[1] + q.v[2] * q.v[2];
-  for (int k = 0; k < 4; ++k) norm[k] = std::sqrt(norm[k]);
-  const Lanes inv_norm = 1.0 / norm;
-  q.w *= inv_norm;
-  for (int k = 0; k < 3; ++k) q.v[k] *= inv_norm;
+  const Vec3Lanes* inv = &inv_inertia;
+  free_rotation<1>(&q, &L, &inv, dt);
 }
 
 // Lane k of each quantity from one grain's Eigen values, and back.

@@ -24,8 +24,8 @@ int anisotropic_members(const Particles& p, std::size_t block) {
 
 // The grains of one block of four indices with a full inertia tensor, loaded into lanes (the
 // others, and the indices past the end, get a harmless identity rotation) and stored back.
-// Every such grain takes this path, whatever its neighbours and the thread count, so its
-// arithmetic is the same in every run.
+// Which path a block takes (and with which partner block, kick_drift) depends on the grains'
+// order only, never on the thread count, so a grain's arithmetic is the same in every run.
 struct AnisotropicBlock {
   std::size_t first = 0;
   int members = 0;

@@ -95,7 +95,7 @@ template <int K>
 // Torque-free rotation over dt by the splitting x(dt/2) y(dt/2) z(dt) y(dt/2) x(dt/2)
 // (integrator.hpp), renormalised, of N groups of four side by side: one group's chain of five
 // dependent turns is too long for the CPU to overlap it with the next group's, so the groups
-// take each turn together. Each group's arithmetic is the same whatever N.
+// take each turn together.
 template <int N>
 [[gnu::always_inline]] inline void free_rotation(QuatLanes* q, Vec3Lanes* L, const Vec3Lanes* const* inv_inertia,
                                                  double dt) {

@@ -65,9 +65,8 @@ std::size_t blocks_of_four(std::size_t n) { return (n + 3) / 4; }
 template <int N>
 void kick_and_turn(ParticleState& s, AnisotropicBlock* g, double h, double dt) {
   QuatLanes q[N];
-  Vec3Lanes L[N];
-  const Vec3Lanes* inv_inertia[N];
-  for (int b = 0; b < N; ++b) q[b] = g[b].q, L[b] = g[b].kicked_momentum(h), inv_inertia[b] = &g[b].inv_inertia;
+  Vec3Lanes L[N], inv_inertia[N];
+  for (int b = 0; b < N; ++b) q[b] = g[b].q, L[b] = g[b].kicked_momentum(h), inv_inertia[b] = g[b].inv_inertia;
   free_rotation<N>(q, L, inv_inertia, dt);
   for (int b = 0; b < N; ++b) {
     g[b].q = q[b];

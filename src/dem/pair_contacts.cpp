@@ -206,12 +206,13 @@ void World::compute_pair_contacts(double dt_history) {
       const double ri = pr.bound_radius[i];
       for (std::int32_t k = nlist_.start[i]; k < nlist_.start[i + 1]; ++k) {
         if (k + kScreenAhead < entries) {
-          const char* body = reinterpret_cast<const char*>(&sq_bodies_[nlist_.partner[k + kScreenAhead]]);
+          const std::int32_t ja = nlist_.partner[k + kScreenAhead];
+          const char* body = reinterpret_cast<const char*>(&sq_bodies_[ja]);
           __builtin_prefetch(body);
           __builtin_prefetch(body + 64);
           __builtin_prefetch(body + 128);
-          __builtin_prefetch(&s.v[nlist_.partner[k + kScreenAhead]]);
-          __builtin_prefetch(&s.omega[nlist_.partner[k + kScreenAhead]]);
+          __builtin_prefetch(&s.v[ja]);
+          __builtin_prefetch(&s.omega[ja]);
           __builtin_prefetch(&pair_warm_[k + kScreenAhead]);
         }
         const std::int32_t j = nlist_.partner[k];

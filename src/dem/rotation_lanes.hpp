@@ -97,13 +97,12 @@ template <int K>
 // dependent turns is too long for the CPU to overlap it with the next group's, so the groups
 // take each turn together.
 template <int N>
-[[gnu::always_inline]] inline void free_rotation(QuatLanes* q, Vec3Lanes* L, const Vec3Lanes* const* inv_inertia,
-                                                 double dt) {
-  for (int g = 0; g < N; ++g) rotate_about_body_axis<0>(q[g], L[g], *inv_inertia[g], 0.5 * dt);
-  for (int g = 0; g < N; ++g) rotate_about_body_axis<1>(q[g], L[g], *inv_inertia[g], 0.5 * dt);
-  for (int g = 0; g < N; ++g) rotate_about_body_axis<2>(q[g], L[g], *inv_inertia[g], dt);
-  for (int g = 0; g < N; ++g) rotate_about_body_axis<1>(q[g], L[g], *inv_inertia[g], 0.5 * dt);
-  for (int g = 0; g < N; ++g) rotate_about_body_axis<0>(q[g], L[g], *inv_inertia[g], 0.5 * dt);
+[[gnu::always_inline]] inline void free_rotation(QuatLanes* q, Vec3Lanes* L, const Vec3Lanes* inv_inertia, double dt) {
+  for (int g = 0; g < N; ++g) rotate_about_body_axis<0>(q[g], L[g], inv_inertia[g], 0.5 * dt);
+  for (int g = 0; g < N; ++g) rotate_about_body_axis<1>(q[g], L[g], inv_inertia[g], 0.5 * dt);
+  for (int g = 0; g < N; ++g) rotate_about_body_axis<2>(q[g], L[g], inv_inertia[g], dt);
+  for (int g = 0; g < N; ++g) rotate_about_body_axis<1>(q[g], L[g], inv_inertia[g], 0.5 * dt);
+  for (int g = 0; g < N; ++g) rotate_about_body_axis<0>(q[g], L[g], inv_inertia[g], 0.5 * dt);
   for (int g = 0; g < N; ++g) {
     Lanes norm = q[g].w * q[g].w + q[g].v[0] * q[g].v[0] + q[g].v[1] * q[g].v[1] + q[g].v[2] * q[g].v[2];
     for (int k = 0; k < 4; ++k) norm[k] = std::sqrt(norm[k]);
@@ -113,8 +112,7 @@ template <int N>
   }
 }
 inline void free_rotation(QuatLanes& q, Vec3Lanes& L, const Vec3Lanes& inv_inertia, double dt) {
-  const Vec3Lanes* inv = &inv_inertia;
-  free_rotation<1>(&q, &L, &inv, dt);
+  free_rotation<1>(&q, &L, &inv_inertia, dt);
 }
 
 // Lane k of each quantity from one grain's Eigen values, and back.

@@ -394,9 +394,10 @@ SqResult superquadric_plane(const SqBody& a, const Vec3& origin, const Vec3& nor
   return SqResult::Touching;
 }
 
-namespace {
-SqResult cylinder_side_from(const SqBody& a, const Vec3& origin, const Vec3& axis, double radius,
-                            double half_length, ContactGeometry& g, CylinderSideWarmStart& warm) {
+SqResult superquadric_cylinder_side(const SqBody& a, const Vec3& origin, const Vec3& axis, double radius,
+                                    double half_length, ContactGeometry& g, CylinderSideWarmStart* kept) {
+  CylinderSideWarmStart scratch;
+  CylinderSideWarmStart& warm = kept ? *kept : scratch;
   // The grain's point farthest from the axis has a radial outward normal: iterate the support
   // point in the radial direction through the current estimate (converges in a few steps for a
   // grain much smaller than the cylinder).
@@ -441,13 +442,6 @@ SqResult cylinder_side_from(const SqBody& a, const Vec3& origin, const Vec3& axi
   g.overlap = depth;
   g.point = s - 0.5 * depth * e;
   return SqResult::Touching;
-}
-}  // namespace
-
-SqResult superquadric_cylinder_side(const SqBody& a, const Vec3& origin, const Vec3& axis, double radius,
-                                    double half_length, ContactGeometry& g, CylinderSideWarmStart* warm) {
-  CylinderSideWarmStart scratch;
-  return cylinder_side_from(a, origin, axis, radius, half_length, g, warm ? *warm : scratch);
 }
 
 SqResult superquadric_cylinder_cap(const SqBody& a, const Vec3& origin, const Vec3& axis, double radius,

@@ -22,8 +22,9 @@ class NeighborList {
   void build(const std::vector<Vec3>& x, const std::vector<double>& bound_radius, double skin);
 
   // Upper bound on how much any pair can have closed its gap since the build; the list is
-  // stale once it exceeds the skin. Displacements are measured from their common drift, so a
-  // fill translating with its container does not force rebuilds.
+  // stale once it exceeds the skin. Displacements are measured from their common drift and
+  // also after the fill's best-fit rotation since the build, so a fill translating or turning
+  // with its container does not force rebuilds.
   double closing_bound(const std::vector<Vec3>& x) const;
 
   std::size_t entries() const { return partner.size(); }

@@ -2,9 +2,11 @@
 // also checks that the list is rebuilt before any touching pair can be missed).
 #include <catch2/catch.hpp>
 #include <algorithm>
+#include <cmath>
 #include <random>
 #include <set>
 
+#include "dem/best_fit_rotation.hpp"
 #include "dem/neighbor_list.hpp"
 #include "scenario/random.hpp"
 #include "support/fixtures.hpp"
@@ -105,4 +107,118 @@ normal = [0, 1, 0]
     checked += touching;
   }
   CHECK(checked > 1000);
+}
+
+TEST_CASE("the best-fit rotation recovers a rigid turn, also through a large angle", "[dem]") {
+  Random rng(11);
+  std::vector<Vec3> a, b;
+  const Mat3 Q = Eigen::AngleAxisd(2.5, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+  const Vec3 shift(0.3, -0.1, 0.2);
+  for (int i = 0; i < 5000; ++i) {
+    a.emplace_back(rng.uniform(0.1, 0.14), rng.uniform(-0.02, 0.02), rng.uniform(0, 0.2));
+    b.push_back(Q * a.back() + shift);
+  }
+  const Mat3 R = best_fit_rotation(a, b);
+  CHECK((R - Q).cwiseAbs().maxCoeff() < 1e-12);
+  CHECK(std::abs(R.determinant() - 1.0) < 1e-12);
+  // A mirrored set still gets a proper rotation.
+  for (Vec3& p : b) p.z() = -p.z();
+  const Mat3 M = best_fit_rotation(a, b);
+  CHECK(std::abs(M.determinant() - 1.0) < 1e-12);
+  CHECK((M.transpose() * M - Mat3::Identity()).cwiseAbs().maxCoeff() < 1e-12);
+}
+
+TEST_CASE("the list's closing bound ignores a rigid motion of the fill and bounds every pair's closing", "[dem]") {
+  Random rng(7);
+  std::vector<Vec3> scattered;
+  for (int i = 0; i < 1500; ++i) scattered.emplace_back(rng.uniform(0, 0.02), rng.uniform(0, 0.02), rng.uniform(0, 0.01));
+  const std::vector<double> r(scattered.size(), 0.5e-3);
+  CellGrid g;
+  g.build(scattered, 1.2e-3, 4096);
+  std::vector<Vec3> x0;  // in cell order, as the list wants them
+  for (std::int32_t i : g.sorted()) x0.push_back(scattered[i]);
+  NeighborList nl;
+  nl.build(x0, r, 0.2e-3);
+  // The fill turned by 0.7 rad and carried 5 cm: in the lab frame every grain moved centimetres.
+  const Mat3 Q = Eigen::AngleAxisd(0.7, Vec3(0.2, 1.0, -0.4).normalized()).toRotationMatrix();
+  const Vec3 shift(0.05, 0.01, -0.02);
+  std::vector<Vec3> x;
+  for (const Vec3& p : x0) x.push_back(Q * p + shift);
+  CHECK(nl.closing_bound(x) < 1e-12);
+
+  // How much pair (i, j) has closed its gap, brute force.
+  auto largest_closing = [&](const std::vector<Vec3>& now) {
+    double worst = 0;
+    for (std::size_t i = 0; i < now.size(); ++i)
+      for (std::size_t j = i + 1; j < now.size(); ++j)
+        worst = std::max(worst, (x0[i] - x0[j]).norm() - (now[i] - now[j]).norm());
+    return worst;
+  };
+  SECTION("each grain also jiggles by up to 20 um") {
+    for (Vec3& p : x) p += Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)) * 20e-6;
+    const double bound = nl.closing_bound(x);
+    CHECK(bound >= largest_closing(x));
+    CHECK(bound < 2.0 * std::sqrt(3.0) * 20e-6 * 1.01);
+  }
+  SECTION("one grain moves 0.1 mm towards a neighbour, the others turn rigidly") {
+    const int k = 700;
+    int nearest = k == 0 ? 1 : 0;
+    for (int j = 0; j < 1500; ++j)
+      if (j != k && (x0[j] - x0[k]).norm() < (x0[nearest] - x0[k]).norm()) nearest = j;
+    x[k] += Q * (x0[nearest] - x0[k]).normalized() * 0.1e-3;
+    const double bound = nl.closing_bound(x);
+    CHECK(bound >= largest_closing(x));
+    CHECK(largest_closing(x) > 0.099e-3);
+    // The two largest displacements added, not twice the largest: about the one grain's move.
+    CHECK(bound < 0.1e-3 * 1.05);
+  }
+  SECTION("non-finite positions make the list stale") {
+    x[3].x() = std::nan("");
+    CHECK(nl.closing_bound(x) > 1.0);
+  }
+}
+
+TEST_CASE("a fill turning with its drum keeps its list, and no touching pair is missed", "[dem]") {
+  // omega^2 R / g = 10: the grains end pressed to the wall, turning with it at 51 rad/s.
+  Scene scene = test::scene_from(R"(
+[simulation]
+dt_fraction = 0.2
+[particles]
+count = 3000
+radius = 0.6e-3
+region_min = [-0.024, -0.024, -0.006]
+region_max = [0.024, 0.024, 0.006]
+settle_time = 0.0
+[[wall]]
+type = "cylinder"
+axis = [0, 0, 1]
+radius = 0.0375
+length = 0.014
+angular_velocity = [0, 0, 51.1]
+)");
+  World& w = *scene.world;
+  auto touching_pairs = [&] {
+    const auto& p = w.particles();
+    std::size_t touching = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      for (std::size_t j = i + 1; j < p.size(); ++j)
+        touching += (p.state.x[i] - p.state.x[j]).norm() < p.props.bound_radius[i] + p.props.bound_radius[j];
+    return touching;
+  };
+  std::int64_t rebuilds_at_spun = 0;
+  double t_spun = 0;
+  for (int k = 0; w.time() < 0.4; ++k) {
+    w.step();
+    if (t_spun == 0 && w.time() >= 0.25) rebuilds_at_spun = w.profile().rebuilds, t_spun = w.time();
+    if (k % 5000 == 0) CHECK(w.pair_contacts() == touching_pairs());
+  }
+  const double turned = 51.1 * (w.time() - t_spun);  // rad, about 7.7
+  // Measured in the lab frame, grains on the ring (r ~ 37 mm) use up the skin every
+  // skin / (2 r omega dt) steps: about 2360 rebuilds over this stretch. After the fill's
+  // best-fit rotation only the grains' own motion counts: 1795 rebuilds here, 2366 with the
+  // bound taken in the lab frame alone.
+  const double skin = 0.4 * 0.6e-3;
+  const double lab_frame_rebuilds = turned * 0.037 / (0.5 * skin);
+  CHECK(w.profile().rebuilds - rebuilds_at_spun < 0.85 * lab_frame_rebuilds);
+  CHECK(touching_pairs() > 100);
 }

@@ -40,7 +40,7 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
   // a lower index: the scan of each row of cells starts past i.
   bool cell_ordered = true;
   for (std::int32_t s = 0; s < n && cell_ordered; ++s) cell_ordered = csorted[s] == s;
-  std::vector<std::vector<std::int32_t>> local;
+  std::vector<std::vector<std::int32_t>>& local = thread_partners_;
   std::vector<std::int32_t> block_begin;
 #pragma omp parallel
   {

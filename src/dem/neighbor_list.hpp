@@ -43,6 +43,7 @@ class NeighborList {
  private:
   CellGrid grid_;
   std::vector<Vec3> x_at_build_;
+  std::vector<std::vector<std::int32_t>> thread_partners_;  // each thread's finds, kept between builds
 };
 
 }  // namespace drumroll::dem

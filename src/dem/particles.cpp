@@ -1,6 +1,7 @@
 #include "dem/particles.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <stdexcept>
 
 #include "dem/superquadric_geometry.hpp"
@@ -10,8 +11,15 @@ namespace drumroll::dem {
 namespace {
 template <class T>
 void permute_vector(std::vector<T>& v, const std::vector<std::int32_t>& new_to_old) {
-  std::vector<T> out(v.size());
-  for (std::size_t i = 0; i < new_to_old.size(); ++i) out[i] = v[new_to_old[i]];
+  // The arrays of one element type pass one buffer along (each takes the scratch and leaves its
+  // old storage as the next one's scratch): a rebuild's sort allocates nothing once warm, where
+  // fresh arrays each time cost page faults on every rebuild.
+  static thread_local std::vector<T> scratch;
+  std::vector<T>& out = scratch;  // this thread's, named so in the parallel loop
+  out.resize(v.size());
+  const std::int64_t n = static_cast<std::int64_t>(new_to_old.size());
+#pragma omp parallel for schedule(static)
+  for (std::int64_t i = 0; i < n; ++i) out[i] = v[new_to_old[i]];
   v.swap(out);
 }
 }  // namespace

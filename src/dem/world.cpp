@@ -172,40 +172,51 @@ void World::rebuild_contacts() {
   std::iota(old_of_new.begin(), old_of_new.end(), 0);
   if (n > 1) sort_particles_spatially(old_of_new);
 
-  // Pair list, carrying each live contact's history over to its new entry.
-  const NeighborList old = std::move(nlist_);  // build() below refills every member
-  const std::vector<ContactHistory> old_history = std::move(pair_history_);
-  const std::vector<SuperquadricWarmStart> old_warm = std::move(pair_warm_);
+  // Pair list, carrying each live contact's history over to its new entry. Every entry is
+  // written once, carried or fresh, into arrays kept from the rebuild before.
+  std::swap(nlist_, previous_nlist_);
+  std::swap(pair_history_, previous_history_);
+  std::swap(pair_warm_, previous_warm_);
+  const NeighborList& old = previous_nlist_;
+  const std::vector<ContactHistory>& old_history = previous_history_;
+  const std::vector<SuperquadricWarmStart>& old_warm = previous_warm_;
   nlist_.build(particles_.state.x, particles_.props.bound_radius, settings_.skin);
-  pair_history_.assign(nlist_.entries(), ContactHistory{});
-  pair_active_.assign(nlist_.entries(), PairActivity::Apart);
-  if (has_superquadrics_) pair_warm_.assign(nlist_.entries(), SuperquadricWarmStart{});
-  if (!old_history.empty()) {
-    const auto& x = particles_.state.x;
-    const auto& q = particles_.state.q;
+  const std::size_t entries = nlist_.entries();
+  pair_history_.resize(entries);
+  pair_active_.resize(entries);
+  pair_warm_.resize(has_superquadrics_ ? entries : 0);
+  // An entry of the old list exists only if the old list covers these grains.
+  const bool carry = !old_history.empty() && old.start.size() == n + 1;
+  const bool carry_warm = carry && has_superquadrics_ && old_warm.size() == old_history.size();
+  const auto& x = particles_.state.x;
+  const auto& q = particles_.state.q;
 #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      for (std::int32_t k = nlist_.start[i]; k < nlist_.start[i + 1]; ++k) {
-        const std::int32_t j = nlist_.partner[k];
-        const std::int32_t a = old_of_new[i], b = old_of_new[j];
-        const std::int64_t ko = (a < b) ? old.find(a, b) : old.find(b, a);
-        if (ko < 0) continue;
-        pair_history_[k] = old_history[ko];
-        if (a > b) pair_history_[k].xi = -pair_history_[k].xi;  // seen from the other grain
-        pair_active_[k] = activity_of(pair_history_[k]);
-        if (!has_superquadrics_ || old_warm.empty()) continue;
-        SuperquadricWarmStart w = old_warm[ko];
-        if (a > b && w.valid) {
-          // The midway point was kept in the other grain's frame (now j): move it into i's.
-          const Vec3 X = x[j] + q[j] * w.midway_body;
-          w.midway_body = q[i].conjugate() * (X - x[i]);
-          w.lambda = 1.0 / w.lambda;
-          // The separating direction, likewise, and reversed: it points into the lower-index grain.
-          const Vec3 plane = -(q[j] * w.plane_body.cast<double>());
-          w.plane_body = (q[i].conjugate() * plane).cast<float>();
-        }
-        pair_warm_[k] = w;
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::int32_t k = nlist_.start[i]; k < nlist_.start[i + 1]; ++k) {
+      const std::int32_t j = nlist_.partner[k];
+      const std::int32_t a = old_of_new[i], b = old_of_new[j];
+      const std::int64_t ko = !carry ? -1 : (a < b) ? old.find(a, b) : old.find(b, a);
+      if (ko < 0) {
+        pair_history_[k] = ContactHistory{};
+        pair_active_[k] = PairActivity::Apart;
+        if (has_superquadrics_) pair_warm_[k] = SuperquadricWarmStart{};
+        continue;
       }
+      pair_history_[k] = old_history[ko];
+      if (a > b) pair_history_[k].xi = -pair_history_[k].xi;  // seen from the other grain
+      pair_active_[k] = activity_of(pair_history_[k]);
+      if (!has_superquadrics_) continue;
+      SuperquadricWarmStart w = carry_warm ? old_warm[ko] : SuperquadricWarmStart{};
+      if (a > b && w.valid) {
+        // The midway point was kept in the other grain's frame (now j): move it into i's.
+        const Vec3 X = x[j] + q[j] * w.midway_body;
+        w.midway_body = q[i].conjugate() * (X - x[i]);
+        w.lambda = 1.0 / w.lambda;
+        // The separating direction, likewise, and reversed: it points into the lower-index grain.
+        const Vec3 plane = -(q[j] * w.plane_body.cast<double>());
+        w.plane_body = (q[i].conjugate() * plane).cast<float>();
+      }
+      pair_warm_[k] = w;
     }
   }
   build_wall_candidates(old_of_new);

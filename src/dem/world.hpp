@@ -120,6 +120,12 @@ class World {
   std::vector<PairActivity> pair_active_;
   WallContactList wall_list_;
   std::vector<SuperquadricWarmStart> pair_warm_;  // aligned with the list; empty without SQs
+  // The list and its per-entry arrays before the last rebuild: a rebuild reads the previous
+  // ones from here and refills the current ones in place. Kept, not freed, so that a rebuild
+  // allocates (and the kernel zero-fills fresh pages) only when the lists grow.
+  NeighborList previous_nlist_;
+  std::vector<ContactHistory> previous_history_;
+  std::vector<SuperquadricWarmStart> previous_warm_;
   // Per grain when there are super-quadrics, refreshed at the start of each pair pass (which
   // compute_forces runs before the wall pass, which uses them too): the grain prepared for
   // contact tests (rotation matrix, reciprocals; each grain is in about a dozen pairs).

@@ -1,13 +1,13 @@
 #include "dem/neighbor_list.hpp"
 
-#include "dem/best_fit_rotation.hpp"
-
 #include <omp.h>
 
 #include <algorithm>
 #include <array>
 #include <stdexcept>
 #include <cmath>
+
+#include "dem/best_fit_rotation.hpp"
 
 namespace drumroll::dem {
 
@@ -155,7 +155,8 @@ double NeighborList::closing_bound(const std::vector<Vec3>& x) const {
   // the displacements are measured both in the lab frame and after the rotation that best
   // carries the fill from x0 to x, and the smaller bound is kept: a fill turning rigidly with
   // its container closes no gap. (3000 grains centrifuging in a drum at omega^2 R / g = 10,
-  // 0.4 s: 3576 rebuilds against 5284 in the lab frame alone; some grains always fly.)
+  // 0.4 s: 3576 rebuilds against 5284 with the lab-frame bound alone, twice the largest spread;
+  // some grains always fly.)
   const Mat3 R = best_fit_rotation(x_at_build_, x);
   const Vec3 origin = x_at_build_[0];
   const std::array<double, 2> bound = spread_bounds(n, [&](std::int64_t i) -> std::array<Vec3, 2> {

@@ -179,7 +179,8 @@ TEST_CASE("the list's closing bound ignores a rigid motion of the fill and bound
 }
 
 TEST_CASE("a fill turning with its drum keeps its list, and no touching pair is missed", "[dem]") {
-  // omega^2 R / g = 10: the grains end pressed to the wall, turning with it at 51 rad/s.
+  // omega^2 R / g = 10: the grains end pressed to the wall, the fill turning at about 49 rad/s
+  // with the wall at 51 (a few grains always fly across).
   Scene scene = test::scene_from(R"(
 [simulation]
 dt_fraction = 0.2

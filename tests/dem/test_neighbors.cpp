@@ -48,6 +48,16 @@ void check_against_brute_force(const std::vector<Vec3>& x, const std::vector<dou
   CHECK(adjacent);
 }
 
+// Pairs whose bounding spheres overlap, brute force.
+std::size_t touching_pairs(const World& w) {
+  const auto& p = w.particles();
+  std::size_t touching = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    for (std::size_t j = i + 1; j < p.size(); ++j)
+      touching += (p.state.x[i] - p.state.x[j]).norm() < p.props.bound_radius[i] + p.props.bound_radius[j];
+  return touching;
+}
+
 }  // namespace
 
 TEST_CASE("the neighbour list finds exactly the pairs brute force finds", "[dem]") {
@@ -98,11 +108,7 @@ normal = [0, 1, 0]
   for (int k = 0; k < 30000; ++k) {
     w.step();
     if (k % 500 != 0) continue;
-    const auto& p = w.particles();
-    std::size_t touching = 0;
-    for (std::size_t i = 0; i < p.size(); ++i)
-      for (std::size_t j = i + 1; j < p.size(); ++j)
-        touching += (p.state.x[i] - p.state.x[j]).norm() < p.props.bound_radius[i] + p.props.bound_radius[j];
+    const std::size_t touching = touching_pairs(w);
     CHECK(w.pair_contacts() == touching);
     checked += touching;
   }
@@ -198,20 +204,12 @@ length = 0.014
 angular_velocity = [0, 0, 51.1]
 )");
   World& w = *scene.world;
-  auto touching_pairs = [&] {
-    const auto& p = w.particles();
-    std::size_t touching = 0;
-    for (std::size_t i = 0; i < p.size(); ++i)
-      for (std::size_t j = i + 1; j < p.size(); ++j)
-        touching += (p.state.x[i] - p.state.x[j]).norm() < p.props.bound_radius[i] + p.props.bound_radius[j];
-    return touching;
-  };
   std::int64_t rebuilds_at_spun = 0;
   double t_spun = 0;
   for (int k = 0; w.time() < 0.4; ++k) {
     w.step();
     if (t_spun == 0 && w.time() >= 0.25) rebuilds_at_spun = w.profile().rebuilds, t_spun = w.time();
-    if (k % 5000 == 0) CHECK(w.pair_contacts() == touching_pairs());
+    if (k % 5000 == 0) CHECK(w.pair_contacts() == touching_pairs(w));
   }
   const double turned = 51.1 * (w.time() - t_spun);  // rad, about 7.7
   // Measured in the lab frame, grains on the ring (r ~ 37 mm) use up the skin every
@@ -221,5 +219,5 @@ angular_velocity = [0, 0, 51.1]
   const double skin = 0.4 * 0.6e-3;
   const double lab_frame_rebuilds = turned * 0.037 / (0.5 * skin);
   CHECK(w.profile().rebuilds - rebuilds_at_spun < 0.85 * lab_frame_rebuilds);
-  CHECK(touching_pairs() > 100);
+  CHECK(touching_pairs(w) > 100);
 }

@@ -19,10 +19,10 @@ def main():
         cases = sorted(json.load(f)["cases"], key=lambda c: c["simulation.dt_fraction"])
     rows = []
     for c in cases:
-        s, _, summary = load(os.path.join(root, c["name"]))
+        s, _, summary = load(root, c["name"])
         e = summary["energy"]
         rows.append({"fraction": c["simulation.dt_fraction"], "dt": summary["dt"],
-                     "x": summary["container"]["final_x"], "rest": rest_time(s, summary),
+                     "x": summary["container"]["final_x"], "rest": rest_time(s),
                      "dissipated": e["dissipated_total"], "share": e["tangential_share"],
                      "peaks": peaks(s), "balance": e["balance_error"],
                      "steps": summary["steps"], "wall": summary["wall_time_s"],
@@ -33,8 +33,8 @@ def main():
     print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         rel = lambda k: "-" if r is ref else "%+.2f %%" % (100 * (r[k] / ref[k] - 1))
-        print("| %.2f | %.3g | %d | %.0f | %.4f | %s | %.3f | %.5f | %s | %.4f | %s | %.2g |" % (
-            r["fraction"], r["dt"], r["steps"], r["wall"], r["x"], rel("x"), r["rest"], r["dissipated"],
+        print("| %.2f | %.3g | %d | %.0f | %.4f | %s | %s | %.5f | %s | %.4f | %s | %.2g |" % (
+            r["fraction"], r["dt"], r["steps"], r["wall"], r["x"], rel("x"), "-" if r["rest"] is None else "%.3f" % r["rest"], r["dissipated"],
             rel("dissipated"), r["share"], ", ".join("%.0f" % (1000 * t) for t in r["peaks"]), r["balance"]))
 
 

@@ -92,6 +92,8 @@ void World::compute_pair_contacts(double dt_history) {
 
   const double dt = settings_.dt;
   const bool only_spheres = !has_superquadrics_;
+  // Not at initialisation (dt_history 0): the first forces come from exact solves.
+  const bool carry = settings_.carry.steps > 0 && dt_history > 0;
   if (has_superquadrics_) sq_bodies_.resize(n);
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
@@ -233,6 +235,11 @@ void World::compute_pair_contacts(double dt_history) {
                      (warm.slack -= separation_loss({xi, s.v[i], s.omega[i], ri},
                                                     {body_j.centre, s.v[j], s.omega[j], body_j.bound}, dt)) > 0) {
             // known to be apart: no solve while the margin lasts
+          } else if (carry && !sphere_i && !body_j.sphere &&
+                     carry_superquadric_contact(sq_bodies_[i], body_j, {xi, s.v[i], s.omega[i], ri},
+                                                {body_j.centre, s.v[j], s.omega[j], body_j.bound},
+                                                pair_history_[k].overlap, dt, settings_.carry, warm, e.geometry)) {
+            e.touching = true;  // last step's geometry, carried (superquadric_contact.hpp)
           } else if (const SqScreen screen = screen_superquadric_pair(sq_bodies_[i], body_j, warm, x, lambda);
                      screen == SqScreen::Warm && !sphere_i && !body_j.sphere) {
             e.job = static_cast<std::int32_t>(jobs.size());

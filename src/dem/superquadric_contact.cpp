@@ -303,9 +303,34 @@ SqResult solve_superquadric_pair(const SqBody& A, const SqBody& B, SuperquadricW
   if (!converged) {
     warm.valid = false;
     warm.plane_body.setZero();
+    warm.normal_body.setZero();
     return SqResult::Failed;
   }
   return finish_superquadric_pair(A, B, warm, X, lambda, ga, gb, g);
+}
+
+bool carry_superquadric_contact(const SqBody& A, const SqBody& B, const StepMotion& ma, const StepMotion& mb,
+                                double overlap, double dt, const CarryLimits& limits, SuperquadricWarmStart& warm,
+                                ContactGeometry& g) {
+  // Only a pair that touched at the last step (a pair found apart by its bounding spheres keeps
+  // its warm start, and its history's overlap is 0).
+  if (!(overlap > 0) || warm.carried_steps >= limits.steps || !warm.valid || warm.normal_body.isZero()) return false;
+  const Vec3 n = (A.rotation * warm.normal_body.cast<double>()).normalized();
+  const Vec3 p = A.centre + A.rotation * warm.midway_body + static_cast<double>(warm.point_shift) * n;
+  // A's surface point at p against B's.
+  const Vec3 u = (ma.v + ma.omega.cross(p - ma.centre)) - (mb.v + mb.omega.cross(p - mb.centre));
+  // The normal, kept in A's frame, turns against B's surface with the relative rotation; as a
+  // distance, by that angle times the grains' mean bounding radius.
+  const double moved = warm.carried_motion + dt * (u.norm() + (ma.omega - mb.omega).norm() * 0.5 * (A.bound + B.bound));
+  if (!(moved <= limits.motion * std::min(A.bound, B.bound))) return false;
+  const double carried = overlap - dt * u.dot(n);  // n points from B into A: A moving along -n presses in
+  if (!(carried > 0)) return false;
+  g.normal = n;
+  g.point = p;
+  g.overlap = carried;
+  warm.carried_motion = static_cast<float>(moved);
+  ++warm.carried_steps;
+  return true;
 }
 
 SqResult superquadric_pair(const SqBody& A, const SqBody& B, SuperquadricWarmStart& warm, ContactGeometry& g) {

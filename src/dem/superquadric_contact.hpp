@@ -64,6 +64,14 @@ struct SuperquadricWarmStart {
   // enough.
   Eigen::Vector3f plane_body = Eigen::Vector3f::Zero();
   bool valid = false;
+  // While the pair touches, the last exact solve's geometry, for carry_superquadric_contact: the
+  // normal in the lower-index grain's body frame (zero if there is none to carry), the contact
+  // point's offset along it from the midway point, how many steps it has been carried since,
+  // and how far the grains' surfaces may have moved against each other meanwhile [m].
+  std::uint8_t carried_steps = 0;
+  Eigen::Vector3f normal_body = Eigen::Vector3f::Zero();
+  float point_shift = 0;
+  float carried_motion = 0;
 };
 
 // One grain's motion over a step: centre, its velocity and angular velocity over the step (the
@@ -95,6 +103,26 @@ inline double separation_loss(const StepMotion& a, const StepMotion& b, double d
 }
 
 enum class SqResult { Apart, Touching, Failed };
+
+// How long a touching pair's geometry may be carried instead of solved (0 steps: solve every
+// step), and the relative motion of its surfaces, as a fraction of the smaller bounding radius,
+// after which it is solved again.
+struct CarryLimits {
+  int steps = 0;
+  double motion = 0;
+};
+// Carried geometry: the last exact solve's normal and contact point move with grain a; the
+// overlap changes by the normal relative velocity at the point times dt, the rate a contact law
+// integrates anyway, so the elastic work matches the overlap's change. What is neglected is
+// second order in the relative motion s since the exact solve: ~ kappa s^2 / 2 in the overlap and
+// ~ kappa s in the normal (kappa the surfaces' curvature). Returns false, touching nothing,
+// when the pair must be solved: apart at the last step (overlap 0), no geometry kept, carried
+// limits.steps times already, moved further than limits.motion, or the carried overlap no longer
+// positive. overlap: the pair's at the last step; ma, mb: this step's motions (the drift
+// velocities).
+bool carry_superquadric_contact(const SqBody& a, const SqBody& b, const StepMotion& ma, const StepMotion& mb,
+                                double overlap, double dt, const CarryLimits& limits, SuperquadricWarmStart& warm,
+                                ContactGeometry& g);
 
 // Gauge value, gradient and (optionally) Hessian at the world point x.
 struct Gauge {

@@ -230,6 +230,7 @@ SqResult finish_lane(const SqMidwayLanes& p, int l, const SqBody& A, const SqBod
     warm.slack = f.slack[l];
     warm.plane_body = Eigen::Vector3f(static_cast<float>(f.plane[0][l]), static_cast<float>(f.plane[1][l]),
                                       static_cast<float>(f.plane[2][l]));
+    warm.normal_body.setZero();
     return SqResult::Apart;
   }
   warm.slack = 0.0;
@@ -243,6 +244,11 @@ SqResult finish_lane(const SqMidwayLanes& p, int l, const SqBody& A, const SqBod
   g.normal = n;
   g.overlap = ta + tb;
   g.point = x + 0.5 * (tb - ta) * n;
+  // What carry_superquadric_contact needs (the midway point is already in A's frame).
+  warm.normal_body = (A.rotation.transpose() * n).cast<float>();
+  warm.point_shift = static_cast<float>(0.5 * (tb - ta));
+  warm.carried_steps = 0;
+  warm.carried_motion = 0;
   return SqResult::Touching;
 }
 

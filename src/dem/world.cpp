@@ -215,6 +215,7 @@ void World::rebuild_contacts() {
         // The separating direction, likewise, and reversed: it points into the lower-index grain.
         const Vec3 plane = -(q[j] * w.plane_body.cast<double>());
         w.plane_body = (q[i].conjugate() * plane).cast<float>();
+        w.normal_body.setZero();  // nothing to carry: the next step solves the pair
       }
       pair_warm_[k] = w;
     }

@@ -30,6 +30,7 @@ struct WorldSettings {
   double dt = 1e-6;                   // time step [s]
   Vec3 gravity = Vec3(0, -9.81, 0);   // [m/s^2]
   double skin = 0.0;                  // neighbour-list skin [m]
+  CarryLimits carry;                  // touching super-quadric pairs between exact solves
 };
 
 class World;

@@ -91,6 +91,14 @@ void World::save_state(restart::StateArchive& a) const {
   for (std::size_t k = 0; k < pair_warm_.size(); ++k)
     for (int c = 0; c < 3; ++c) plane[3 * k + c] = pair_warm_[k].plane_body[c];
   a.put(kC + "pair_warm_plane", plane);
+  std::vector<double> carry(6 * pair_warm_.size());  // normal (3), point shift, motion, steps
+  for (std::size_t k = 0; k < pair_warm_.size(); ++k) {
+    const SuperquadricWarmStart& w = pair_warm_[k];
+    const double v[6] = {w.normal_body.x(), w.normal_body.y(), w.normal_body.z(), w.point_shift, w.carried_motion,
+                         static_cast<double>(w.carried_steps)};
+    std::copy(v, v + 6, carry.begin() + 6 * k);
+  }
+  a.put(kC + "pair_warm_carry", carry);
   a.put_int_array(kC + "wall_start", wall_list_.start);
   std::vector<std::int64_t> cand(2 * wall_list_.candidate.size());
   for (std::size_t k = 0; k < wall_list_.candidate.size(); ++k)
@@ -169,6 +177,19 @@ void World::restore_state(const restart::StateArchive& a) {
     if (plane.size() != 3 * pair_warm_.size()) throw restart::CheckpointError("checkpoint pair planes do not match the pairs");
     for (std::size_t k = 0; k < pair_warm_.size(); ++k)
       pair_warm_[k].plane_body = Vec3(plane[3 * k], plane[3 * k + 1], plane[3 * k + 2]).cast<float>();
+  }
+  // Checkpoints from before the carried geometry have none: each touching pair is solved once.
+  if (a.reals.count(kC + "pair_warm_carry")) {
+    const auto& carry = a.real_array(kC + "pair_warm_carry");
+    if (carry.size() != 6 * pair_warm_.size()) throw restart::CheckpointError("checkpoint pair carries do not match the pairs");
+    for (std::size_t k = 0; k < pair_warm_.size(); ++k) {
+      const double* v = carry.data() + 6 * k;
+      SuperquadricWarmStart& w = pair_warm_[k];
+      w.normal_body = Vec3(v[0], v[1], v[2]).cast<float>();
+      w.point_shift = static_cast<float>(v[3]);
+      w.carried_motion = static_cast<float>(v[4]);
+      w.carried_steps = static_cast<std::uint8_t>(v[5]);
+    }
   }
   wall_list_ = WallContactList{};
   wall_list_.start = a.int_array_as<std::int32_t>(kC + "wall_start");

@@ -303,6 +303,8 @@ Scenario parse_scenario(const std::string& text, const std::string& file,
     d.t_end = t.number("t_end", dim::kTime, d.t_end, Bounds::positive());
     d.gravity = t.vec3("gravity", dim::kAcceleration, d.gravity);
     d.skin = t.number("skin", dim::kLength, 0.0, Bounds::non_negative());
+    d.contact_carry_steps = t.integer("contact_carry_steps", d.contact_carry_steps, 0, 100);
+    d.contact_carry_motion = t.number("contact_carry_motion", dim::kNone, d.contact_carry_motion, Bounds::open_closed(0, 0.1));
     d.instability_threshold =
         t.number("instability_threshold", dim::kNone, d.instability_threshold, Bounds::positive());
     t.finish();

@@ -1,6 +1,7 @@
 #pragma once
 // Scenario definitions: plain structs with defaults and units, filled from a TOML file and
 // validated in one place (scenario.cpp). Every length is in metres, time in seconds, mass in kg.
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,6 +18,11 @@ struct SimulationDef {
   double t_end = 0.1;            // [s]
   Vec3 gravity = Vec3(0, -9.81, 0);  // [m/s^2]
   double skin = 0.0;             // neighbour skin [m]; 0 = 0.4 x largest bounding radius
+  // Touching super-quadric pairs: at most this many steps carried between exact solves (0: a
+  // solve every step), while their surfaces move less than contact_carry_motion of the smaller
+  // bounding radius (dem::CarryLimits).
+  std::int64_t contact_carry_steps = 0;
+  double contact_carry_motion = 1e-4;
   // A run stops as unstable when the energy balance error exceeds this fraction.
   double instability_threshold = 0.2;
 };

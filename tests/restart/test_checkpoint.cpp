@@ -141,12 +141,16 @@ TEST_CASE("a super-quadric run resumed from a checkpoint ends bit for bit as the
   // uninterrupted one at round-off (restoring them as invalid fails this test; dropping only the
   // skip distances does not, in a scene this small and short). So are the cylinder-side warm
   // starts of the wall contacts (restoring them as unknown fails it too), and the clearances
-  // that let a side search be skipped (dropping them fails 53 assertions).
+  // that let a side search be skipped (dropping them fails 53 assertions), and the carried
+  // contact geometry (dropping it fails 55 assertions).
   const std::string scene = DRUMROLL_SOURCE_DIR "/scenarios/ramp_release.toml";
   const std::vector<Override> few = {{"particles.count", "100"},          {"particles.major_axis_min", "3e-3"},
                                      {"particles.major_axis_max", "5e-3"}, {"particles.settle_time", "0.05"},
                                      {"container.start_distance", "0.03"}, {"simulation.dt_fraction", "0.3"},
-                                     {"simulation.t_end", "0.06"},         {"output.checkpoint_every", "0.01"}};
+                                     {"simulation.t_end", "0.06"},         {"output.checkpoint_every", "0.01"},
+                                     // carried contacts at most steps (the paper scene's limits carry none of these
+                                     // coarse grains)
+                                     {"simulation.contact_carry_steps", "100"}, {"simulation.contact_carry_motion", "0.01"}};
   const std::string whole = fresh_dir("sq_whole"), parts = fresh_dir("sq_parts");
   REQUIRE(run(scene, few, whole).status == RunStatus::Completed);
   REQUIRE(run(scene, with(few, {{"simulation.t_end", "0.025"}}), parts).status == RunStatus::Completed);

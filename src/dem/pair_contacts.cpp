@@ -250,8 +250,9 @@ void World::compute_pair_contacts(double dt_history) {
             e.touching = res == SqResult::Touching;
           }
         }
-        // Apart with no contact to release: nothing to add.
-        if (e.touching || e.job >= 0 || activity_of(pair_history_[k]) == PairActivity::Active) live.push_back(e);
+        // Apart with no contact to release: nothing to add (known from the activity byte, as for
+        // spheres, without loading the history).
+        if (e.touching || e.job >= 0 || pair_active_[k] == PairActivity::Active) live.push_back(e);
       }
     }
     failures += solve_warm_superquadric_pairs(sq_bodies_, jobs, job_results, job_geometry);
@@ -290,6 +291,7 @@ void World::compute_pair_contacts(double dt_history) {
           sum = GrainSums{}, current = e.i;
         }
         add_lane(lanes, l, sum, e.k);
+        pair_active_[e.k] = lanes.touching[l] ? PairActivity::Active : PairActivity::Apart;
       }
     }
     if (!live.empty()) add_sums(current, sum);

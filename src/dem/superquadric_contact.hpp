@@ -112,8 +112,8 @@ struct CarryLimits {
   double motion = 0;
 };
 // Carried geometry: the last exact solve's normal and contact point move with grain a; the
-// overlap changes by the normal relative velocity at the point times dt, the rate a contact law
-// integrates anyway, so the elastic work matches the overlap's change. What is neglected is
+// overlap changes by the normal relative velocity at the point times dt (so the elastic energy
+// changes by the normal force's work over the step, to first order). What is neglected is
 // second order in the relative motion s since the exact solve: ~ kappa s^2 / 2 in the overlap and
 // ~ kappa s in the normal (kappa the surfaces' curvature). Returns false, touching nothing,
 // when the pair must be solved: apart at the last step (overlap 0), no geometry kept, carried

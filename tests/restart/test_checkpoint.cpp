@@ -148,8 +148,8 @@ TEST_CASE("a super-quadric run resumed from a checkpoint ends bit for bit as the
                                      {"particles.major_axis_max", "5e-3"}, {"particles.settle_time", "0.05"},
                                      {"container.start_distance", "0.03"}, {"simulation.dt_fraction", "0.3"},
                                      {"simulation.t_end", "0.06"},         {"output.checkpoint_every", "0.01"},
-                                     // carried contacts at most steps (the paper scene's limits carry none of these
-                                     // coarse grains)
+                                     // contacts carried as far as allowed: with the paper scene's limits too few of
+                                     // these coarse grains are carried for a lost carry to show
                                      {"simulation.contact_carry_steps", "100"}, {"simulation.contact_carry_motion", "0.01"}};
   const std::string whole = fresh_dir("sq_whole"), parts = fresh_dir("sq_parts");
   REQUIRE(run(scene, few, whole).status == RunStatus::Completed);

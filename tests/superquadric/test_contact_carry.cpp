@@ -90,7 +90,8 @@ TEST_CASE("a carried contact is the exact one to second order in the surfaces' m
   std::mt19937 rng(20261218);
   const double dt = 2e-6;
   // For each pair, the overlap's error over motion^2 size at two motions a decade apart: bounded
-  // by the same constant at both (second order). Measured: worst 8.3 and 2.8 (200 pairs); a first-order mistake gives ~1/motion.
+  // by the same constant at both (second order). Measured: worst 8.3 and 2.8 (200 pairs); a
+  // first-order mistake gives ~1/motion (a sign flipped: 10 failures; no lever arms: 103).
   double worst_overlap[2] = {0, 0}, worst_normal[2] = {0, 0}, worst_point[2] = {0, 0};
   const double motions[2] = {1e-4, 1e-3};
   for (int trial = 0; trial < 200; ++trial) {

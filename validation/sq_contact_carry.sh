@@ -3,7 +3,7 @@
 # bed of validation/sq_time_step.sh (settled here if missing), validation/sweeps/sq_contact_carry.toml
 # (the publication step with the carry off and at three settings, and two smaller steps with it
 # off), two cases at a time, and report/sq_contact_carry/table.md.
-#   bash validation/sq_contact_carry.sh     (~12 min on 2 cores)
+#   bash validation/sq_contact_carry.sh     (~4 min on 2 cores)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh

@@ -124,7 +124,8 @@ TEST_CASE("a carried contact is the exact one to second order in the surfaces' m
   INFO("point error / (motion size): " << worst_point[0] << ", " << worst_point[1]);
   for (int m = 0; m < 2; ++m) {
     CHECK(worst_overlap[m] < 20.0);
-    CHECK(worst_normal[m] < 5.0);
+    CHECK(worst_normal[m] < 5.0);  // first order, measured 2.1
+    CHECK(worst_point[m] < 5.0);   // first order, measured 1.4
   }
 }
 

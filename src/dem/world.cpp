@@ -185,11 +185,20 @@ void World::rebuild_contacts() {
   pair_history_.resize(entries);
   pair_active_.resize(entries);
   pair_warm_.resize(has_superquadrics_ ? entries : 0);
+  pair_gap_at_build_.resize(has_superquadrics_ ? entries : 0);
   // An entry of the old list exists only if the old list covers these grains.
   const bool carry = !old_history.empty() && old.start.size() == n + 1;
   const bool carry_warm = carry && has_superquadrics_ && old_warm.size() == old_history.size();
   const auto& x = particles_.state.x;
   const auto& q = particles_.state.q;
+  const auto& bound = particles_.props.bound_radius;
+  // The gap between the bounding spheres, rounded down, where they are apart by the pair loop's
+  // own test; 0 where they overlap.
+  auto gap_at_build = [&](std::size_t i, std::int32_t j) {
+    const double reach = bound[i] + bound[j], d2 = (x[j] - x[i]).squaredNorm();
+    if (d2 < reach * reach) return 0.0f;
+    return std::nextafter(static_cast<float>(std::sqrt(d2) - reach), 0.0f);
+  };
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     for (std::int32_t k = nlist_.start[i]; k < nlist_.start[i + 1]; ++k) {
@@ -199,7 +208,7 @@ void World::rebuild_contacts() {
       if (ko < 0) {
         pair_history_[k] = ContactHistory{};
         pair_active_[k] = PairActivity::Apart;
-        if (has_superquadrics_) pair_warm_[k] = SuperquadricWarmStart{};
+        if (has_superquadrics_) pair_warm_[k] = SuperquadricWarmStart{}, pair_gap_at_build_[k] = gap_at_build(i, j);
         continue;
       }
       pair_history_[k] = old_history[ko];
@@ -217,9 +226,16 @@ void World::rebuild_contacts() {
         w.plane_body = (q[i].conjugate() * plane).cast<float>();
         w.normal_body.setZero();  // nothing to carry: the next step solves the pair
       }
+      // Where the bounding spheres are apart the pair loop voids the slack at its first look;
+      // it is voided here instead, as a skipped pair is not looked at until it comes near. A
+      // contact that has just opened still has its spring to release: it is never skipped.
+      const double reach = bound[i] + bound[j];
+      if ((x[j] - x[i]).squaredNorm() >= reach * reach) w.slack = 0;
+      pair_gap_at_build_[k] = pair_active_[k] == PairActivity::Active ? 0.0f : gap_at_build(i, j);
       pair_warm_[k] = w;
     }
   }
+  fill_drift_.restart(has_superquadrics_ ? n : 0);
   build_wall_candidates(old_of_new);
   pair_margin_ = wall_margin_ = settings_.skin;
   pair_growth_ = wall_growth_ = 0;

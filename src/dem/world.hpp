@@ -10,6 +10,7 @@
 #include "dem/contact_lists.hpp"
 #include "dem/contact_params.hpp"
 #include "dem/energy_ledger.hpp"
+#include "dem/fill_drift.hpp"
 #include "dem/neighbor_list.hpp"
 #include "dem/particles.hpp"
 #include "dem/profile.hpp"
@@ -87,6 +88,11 @@ class World {
   void save_state(restart::StateArchive& a) const;
   void restore_state(const restart::StateArchive& a);
 
+  // Pair candidates known to be still apart since the build are skipped unread (fill_drift.hpp);
+  // off, every candidate is looked at. The results are the same in every bit either way: tests
+  // switch it off to show that.
+  void set_skip_far_pairs(bool on) { skip_far_pairs_ = on; }
+
   const Profile& profile() const { return profile_; }
   Profile& profile() { return profile_; }  // drivers time their own phases into it
   const NeighborList& neighbors() const { return nlist_; }
@@ -121,6 +127,14 @@ class World {
   std::vector<PairActivity> pair_active_;
   WallContactList wall_list_;
   std::vector<SuperquadricWarmStart> pair_warm_;  // aligned with the list; empty without SQs
+  // With super-quadrics, aligned with the list: the gap between the pair's bounding spheres at
+  // the build (rounded down), or 0 where they overlapped or the pair was touching; and each
+  // grain's drift against the fill's rigid motion since then. A candidate whose gap exceeds its
+  // two grains' drifts is apart and skipped unread (fill_drift.hpp). After a restore the gaps
+  // are 0 (nothing skipped) until the next build: results are the same either way.
+  std::vector<float> pair_gap_at_build_;
+  FillDrift fill_drift_;
+  bool skip_far_pairs_ = true;
   // The list and its per-entry arrays before the last rebuild: a rebuild reads the previous
   // ones from here and refills the current ones in place. Kept, not freed, so that a rebuild
   // allocates (and the kernel zero-fills fresh pages) only when the lists grow.

@@ -191,6 +191,9 @@ void World::restore_state(const restart::StateArchive& a) {
       w.carried_steps = static_cast<std::uint8_t>(v[5]);
     }
   }
+  // Not saved: with no gaps nothing is skipped until the next build, which changes no result.
+  pair_gap_at_build_.assign(has_superquadrics_ ? nlist_.partner.size() : 0, 0.0f);
+  fill_drift_.restart(has_superquadrics_ ? n : 0);
   wall_list_ = WallContactList{};
   wall_list_.start = a.int_array_as<std::int32_t>(kC + "wall_start");
   if (wall_list_.start.size() != n + 1) throw restart::CheckpointError("checkpoint wall list does not match the grains");

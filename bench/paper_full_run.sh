@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# The complete paper scene, issue 6's "under an hour" target: scenarios/ramp_release.toml (50 105
+# super-quadrics, free rolling, the publication step 0.15 of critical) from the settled bed kept
+# in validation/report/timeline_paper/, 0.9 s of simulated motion on 2 threads. About an hour:
+# stop every other run on the machine first. Prints the wall time, the throughput and the time
+# per phase (from --profile); the run's folder keeps log.txt (progress) and summary.json.
+#   BIN=path/to/drumroll bash bench/paper_full_run.sh        # another build (a copy is safest)
+#   OUT=dir CHECKPOINT_EVERY=0.1 bash bench/paper_full_run.sh  # keep a checkpoint every 0.1 s
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bin=${BIN:-./build/drumroll}
+[ -n "${BIN:-}" ] || bash scripts/build.sh
+bed=$PWD/validation/report/timeline_paper/settled_bed.h5
+out=${OUT:-$PWD/build/bench/paper_full_run}
+rm -rf "$out"
+mkdir -p "$out"
+start=$(date +%s)
+OMP_WAIT_POLICY=PASSIVE $bin run scenarios/ramp_release.toml --threads 2 --profile --out "$out" \
+  --set particles.from="\"$bed\"" --set simulation.t_end=0.9 --set stop.end_run=false \
+  --set output.checkpoint_every=${CHECKPOINT_EVERY:-0} > "$out/log.txt" 2>&1
+end=$(date +%s)
+/usr/bin/python3 - "$out/summary.json" $((end - start)) <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+p, tp = s['profile_s'], s['this_process']
+print('0.9 s of the paper scene: %d steps of dt = %.3g s in %d s wall (%.1f min), %.3g particle-steps/s' %
+      (tp['steps'], s['dt'], int(sys.argv[2]), int(sys.argv[2]) / 60, tp['particle_steps_per_second']))
+print('  phases [s]: ' + ', '.join('%s %.0f' % (k, v) for k, v in sorted(p.items(), key=lambda kv: -kv[1]) if v > 0.5))
+PY
+tail -n 12 "$out/log.txt"

@@ -96,6 +96,7 @@ void World::compute_pair_contacts(double dt_history) {
   const bool carry = settings_.carry.steps > 0 && dt_history > 0;
   if (has_superquadrics_) sq_bodies_.resize(n);
   MassMoments moments;
+  const bool refit = steps_ % 16 == 0;
 #pragma omp declare reduction(sum : MassMoments : omp_out += omp_in)
 #pragma omp parallel for schedule(static) reduction(sum : moments)
   for (std::int64_t i = 0; i < n; ++i) {
@@ -103,10 +104,18 @@ void World::compute_pair_contacts(double dt_history) {
     s.torque[i] = Vec3::Zero();
     if (!has_superquadrics_) continue;
     sq_bodies_[i] = superquadric_body(particles_, i);
-    fill_drift_.add_step(i, pr.mass[i], s.x[i], s.v[i], dt, moments);
+    fill_drift_.add_step(i, pr.mass[i], pr.bound_radius[i], s.x[i], s.v[i], s.omega[i], dt, refit ? &moments : nullptr);
   }
-  if (has_superquadrics_) fill_drift_.finish_step(moments, dt);
+  if (has_superquadrics_) fill_drift_.finish_step(refit ? &moments : nullptr, dt);
   const std::vector<double>& drift = fill_drift_.drifts();
+  // Pair k (grains i, j) found apart by at least `bound`: it is skipped while its grains drift
+  // less than that against the fill (fill_drift.hpp). Its slack is then void: the margin is
+  // kept here instead, and the pair is not looked at again before it may have come near.
+  auto known_apart = [&](std::int32_t k, std::int32_t i, std::int32_t j, double bound, SuperquadricWarmStart& warm) {
+    if (!skip_far_pairs_ || !(bound > 0)) return;
+    pair_apart_until_[k] = rounded_down(bound + drift[i] + drift[j]);
+    warm.slack = 0;
+  };
 
   // What a pair's contact adds to its two grains (i's share into sum, j's into its arrays): the
   // force on i, the torques arm x force about each centre (i receives +torque_i, j -torque_j),
@@ -208,18 +217,17 @@ void World::compute_pair_contacts(double dt_history) {
     static thread_local std::vector<ContactGeometry> job_geometry;
     live.clear();
     jobs.clear();
-    // The candidates that may have come within reach since the build: the others' bounding
-    // spheres were apart then by more than their grains have drifted since against the fill's
-    // rigid motion (fill_drift.hpp), and such a pair was not touching at the build either, so
-    // it has nothing to add and nothing to update. They are skipped without a look at either
-    // grain; what the rest do is unchanged.
+    // The candidates that may have come near: the others were known apart by more than their
+    // grains have drifted since against the fill's rigid motion (fill_drift.hpp), and a pair
+    // known apart was not touching then either, so it has nothing to add and nothing to
+    // update. They are skipped without a look at either grain.
     near.resize(std::max<std::size_t>(near.size(), static_cast<std::size_t>(nlist_.start[end] - nlist_.start[first])));
     std::size_t count = 0;
     for (std::int64_t i = first; i < end; ++i) {
       const double drift_i = drift[i];
       for (std::int32_t k = nlist_.start[i]; k < nlist_.start[i + 1]; ++k) {
         near[count] = {static_cast<std::int32_t>(i), k};
-        count += !(skip_far_pairs_ && pair_gap_at_build_[k] > drift_i + drift[nlist_.partner[k]]);
+        count += !(skip_far_pairs_ && pair_apart_until_[k] > drift_i + drift[nlist_.partner[k]]);
       }
     }
     skipped += (nlist_.start[end] - nlist_.start[first]) - static_cast<std::int64_t>(count);
@@ -249,14 +257,15 @@ void World::compute_pair_contacts(double dt_history) {
         const double reach = ri + body_j.bound;
         Vec3 x = Vec3::Zero();
         double lambda = 1.0;
-        if ((body_j.centre - xi).squaredNorm() >= reach * reach) {
+        if (const double d2 = (body_j.centre - xi).squaredNorm(); d2 >= reach * reach) {
           // Bounding spheres apart. The slack is not kept up to date meanwhile, so it is
           // void; the bound it would take from the spheres is ~0 where they start to overlap.
           if (warm.slack != 0) warm.slack = 0;
+          known_apart(k, i, j, std::sqrt(d2) - reach, warm);
         } else if (warm.slack > 0 &&
                    (warm.slack -= separation_loss({xi, s.v[i], s.omega[i], ri},
                                                   {body_j.centre, s.v[j], s.omega[j], body_j.bound}, dt)) > 0) {
-          // known to be apart: no solve while the margin lasts
+          known_apart(k, i, j, warm.slack, warm);  // no solve while the margin lasts
         } else if (carry && !sphere_i && !body_j.sphere &&
                    carry_superquadric_contact(sq_bodies_[i], body_j, {xi, s.v[i], s.omega[i], ri},
                                               {body_j.centre, s.v[j], s.omega[j], body_j.bound},
@@ -270,6 +279,9 @@ void World::compute_pair_contacts(double dt_history) {
           const SqResult res = solve_superquadric_pair(sq_bodies_[i], body_j, warm, screen, x, lambda, e.geometry);
           failures += (res == SqResult::Failed);
           e.touching = res == SqResult::Touching;
+          if (res == SqResult::Apart) known_apart(k, i, j, warm.slack, warm);
+        } else {
+          known_apart(k, i, j, warm.slack, warm);  // the kept plane's gap, or nothing known (0)
         }
       }
       // Apart with no contact to release: nothing to add (known from the activity byte, as for
@@ -313,6 +325,8 @@ void World::compute_pair_contacts(double dt_history) {
         }
         add_lane(lanes, l, sum, e.k);
         pair_active_[e.k] = lanes.touching[l] ? PairActivity::Active : PairActivity::Apart;
+        if (e.job >= 0 && job_results[e.job] == SqResult::Apart)
+          known_apart(e.k, e.i, nlist_.partner[e.k], pair_warm_[e.k].slack, pair_warm_[e.k]);
       }
     }
     if (!live.empty()) add_sums(current, sum);
@@ -388,7 +402,29 @@ void World::compute_pair_contacts(double dt_history) {
   if (has_superquadrics_) {
     profile_.pair_candidates += static_cast<std::int64_t>(nlist_.entries());
     profile_.pairs_skipped += skipped;
+    if (verify_skips_) verify_skipped_pairs();
   }
+}
+
+void World::verify_skipped_pairs() {
+  const std::vector<double>& drift = fill_drift_.drifts();
+  const std::int64_t n = static_cast<std::int64_t>(particles_.size());
+  std::int64_t wrong = 0;
+#pragma omp parallel for schedule(dynamic, 64) reduction(+ : wrong)
+  for (std::int64_t i = 0; i < n; ++i)
+    for (std::int32_t k = nlist_.start[i]; k < nlist_.start[i + 1]; ++k) {
+      const std::int32_t j = nlist_.partner[k];
+      if (!(pair_apart_until_[k] > drift[i] + drift[j])) continue;
+      // Skipped this step, or found apart in it: apart by an exact solve, with no contact open.
+      SuperquadricWarmStart cold;
+      ContactGeometry g;
+      const SqBody& a = sq_bodies_[i];
+      const SqBody& b = sq_bodies_[j];
+      const bool touching = (a.sphere && b.sphere) ? sphere_sphere(a.centre, a.bound, b.centre, b.bound, g)
+                                                   : superquadric_pair(a, b, cold, g) != SqResult::Apart;
+      wrong += touching || pair_active_[k] == PairActivity::Active;
+    }
+  profile_.skips_wrong += wrong;
 }
 
 }  // namespace drumroll::dem

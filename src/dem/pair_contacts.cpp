@@ -95,27 +95,12 @@ void World::compute_pair_contacts(double dt_history) {
   // Not at initialisation (dt_history 0): the first forces come from exact solves.
   const bool carry = settings_.carry.steps > 0 && dt_history > 0;
   if (has_superquadrics_) sq_bodies_.resize(n);
-  MassMoments moments;
-  const bool refit = steps_ % 16 == 0;
-#pragma omp declare reduction(sum : MassMoments : omp_out += omp_in)
-#pragma omp parallel for schedule(static) reduction(sum : moments)
+#pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     s.f[i] = pr.mass[i] * gravity;
     s.torque[i] = Vec3::Zero();
-    if (!has_superquadrics_) continue;
-    sq_bodies_[i] = superquadric_body(particles_, i);
-    fill_drift_.add_step(i, pr.mass[i], pr.bound_radius[i], s.x[i], s.v[i], s.omega[i], dt, refit ? &moments : nullptr);
+    if (has_superquadrics_) sq_bodies_[i] = superquadric_body(particles_, i);
   }
-  if (has_superquadrics_) fill_drift_.finish_step(refit ? &moments : nullptr, dt);
-  const std::vector<double>& drift = fill_drift_.drifts();
-  // Pair k (grains i, j) found apart by at least `bound`: it is skipped while its grains drift
-  // less than that against the fill (fill_drift.hpp). Its slack is then void: the margin is
-  // kept here instead, and the pair is not looked at again before it may have come near.
-  auto known_apart = [&](std::int32_t k, std::int32_t i, std::int32_t j, double bound, SuperquadricWarmStart& warm) {
-    if (!skip_far_pairs_ || !(bound > 0)) return;
-    pair_apart_until_[k] = rounded_down(bound + drift[i] + drift[j]);
-    warm.slack = 0;
-  };
 
   // What a pair's contact adds to its two grains (i's share into sum, j's into its arrays): the
   // force on i, the torques arm x force about each centre (i receives +torque_i, j -torque_j),
@@ -208,85 +193,67 @@ void World::compute_pair_contacts(double dt_history) {
   // cold starts are settled there, warm-started super-quadric pairs become jobs; then the jobs
   // are solved eight at a time (superquadric_pair_lanes.hpp); then the live pairs' forces are
   // added in list order. (failures: the calling thread's count.)
-  auto mixed_range = [&](std::int64_t first, std::int64_t end, std::int64_t& failures, std::int64_t& skipped) {
+  auto mixed_range = [&](std::int64_t first, std::int64_t end, std::int64_t& failures) {
     // Each thread keeps its lists between steps: no allocation once they have grown.
-    static thread_local std::vector<PairRef> near;
     static thread_local std::vector<LivePair> live;
     static thread_local std::vector<SqWarmJob> jobs;
     static thread_local std::vector<SqResult> job_results;
     static thread_local std::vector<ContactGeometry> job_geometry;
     live.clear();
     jobs.clear();
-    // The candidates that may have come near: the others were known apart by more than their
-    // grains have drifted since against the fill's rigid motion (fill_drift.hpp), and a pair
-    // known apart was not touching then either, so it has nothing to add and nothing to
-    // update. They are skipped without a look at either grain.
-    near.resize(std::max<std::size_t>(near.size(), static_cast<std::size_t>(nlist_.start[end] - nlist_.start[first])));
-    std::size_t count = 0;
+    const std::int32_t entries = static_cast<std::int32_t>(nlist_.entries());
     for (std::int64_t i = first; i < end; ++i) {
-      const double drift_i = drift[i];
-      for (std::int32_t k = nlist_.start[i]; k < nlist_.start[i + 1]; ++k) {
-        near[count] = {static_cast<std::int32_t>(i), k};
-        count += !(skip_far_pairs_ && pair_apart_until_[k] > drift_i + drift[nlist_.partner[k]]);
-      }
-    }
-    skipped += (nlist_.start[end] - nlist_.start[first]) - static_cast<std::int64_t>(count);
-    for (std::size_t c = 0; c < count; ++c) {
-      const std::int32_t i = near[c].i, k = near[c].k;
       const bool sphere_i = pr.shape[i] == ShapeKind::Sphere;
       const Vec3 xi = s.x[i];
       const double ri = pr.bound_radius[i];
-      if (c + kScreenAhead < count) {
-        const std::int32_t ka = near[c + kScreenAhead].k;
-        const std::int32_t ja = nlist_.partner[ka];
-        const char* body = reinterpret_cast<const char*>(&sq_bodies_[ja]);
-        __builtin_prefetch(body);
-        __builtin_prefetch(body + 64);
-        __builtin_prefetch(body + 128);
-        __builtin_prefetch(&s.v[ja]);
-        __builtin_prefetch(&s.omega[ja]);
-        __builtin_prefetch(&pair_warm_[ka]);
-      }
-      const std::int32_t j = nlist_.partner[k];
-      const SqBody& body_j = sq_bodies_[j];  // its centre and bounding radius: those of s and pr
-      LivePair e{i, k, -1, false, {}};
-      if (sphere_i && body_j.sphere) {
-        e.touching = sphere_sphere(xi, ri, body_j.centre, body_j.bound, e.geometry);
-      } else {
-        SuperquadricWarmStart& warm = pair_warm_[k];
-        const double reach = ri + body_j.bound;
-        Vec3 x = Vec3::Zero();
-        double lambda = 1.0;
-        if (const double d2 = (body_j.centre - xi).squaredNorm(); d2 >= reach * reach) {
-          // Bounding spheres apart. The slack is not kept up to date meanwhile, so it is
-          // void; the bound it would take from the spheres is ~0 where they start to overlap.
-          if (warm.slack != 0) warm.slack = 0;
-          known_apart(k, i, j, std::sqrt(d2) - reach, warm);
-        } else if (warm.slack > 0 &&
-                   (warm.slack -= separation_loss({xi, s.v[i], s.omega[i], ri},
-                                                  {body_j.centre, s.v[j], s.omega[j], body_j.bound}, dt)) > 0) {
-          known_apart(k, i, j, warm.slack, warm);  // no solve while the margin lasts
-        } else if (carry && !sphere_i && !body_j.sphere &&
-                   carry_superquadric_contact(sq_bodies_[i], body_j, {xi, s.v[i], s.omega[i], ri},
-                                              {body_j.centre, s.v[j], s.omega[j], body_j.bound},
-                                              pair_history_[k].overlap, dt, settings_.carry, warm, e.geometry)) {
-          e.touching = true;  // last step's geometry, carried (superquadric_contact.hpp)
-        } else if (const SqScreen screen = screen_superquadric_pair(sq_bodies_[i], body_j, warm, x, lambda);
-                   screen == SqScreen::Warm && !sphere_i && !body_j.sphere) {
-          e.job = static_cast<std::int32_t>(jobs.size());
-          jobs.push_back({i, j, &warm, x, lambda});
-        } else if (screen != SqScreen::Apart) {
-          const SqResult res = solve_superquadric_pair(sq_bodies_[i], body_j, warm, screen, x, lambda, e.geometry);
-          failures += (res == SqResult::Failed);
-          e.touching = res == SqResult::Touching;
-          if (res == SqResult::Apart) known_apart(k, i, j, warm.slack, warm);
-        } else {
-          known_apart(k, i, j, warm.slack, warm);  // the kept plane's gap, or nothing known (0)
+      for (std::int32_t k = nlist_.start[i]; k < nlist_.start[i + 1]; ++k) {
+        if (k + kScreenAhead < entries) {
+          const std::int32_t ja = nlist_.partner[k + kScreenAhead];
+          const char* body = reinterpret_cast<const char*>(&sq_bodies_[ja]);
+          __builtin_prefetch(body);
+          __builtin_prefetch(body + 64);
+          __builtin_prefetch(body + 128);
+          __builtin_prefetch(&s.v[ja]);
+          __builtin_prefetch(&s.omega[ja]);
+          __builtin_prefetch(&pair_warm_[k + kScreenAhead]);
         }
+        const std::int32_t j = nlist_.partner[k];
+        const SqBody& body_j = sq_bodies_[j];  // its centre and bounding radius: those of s and pr
+        LivePair e{static_cast<std::int32_t>(i), k, -1, false, {}};
+        if (sphere_i && body_j.sphere) {
+          e.touching = sphere_sphere(xi, ri, body_j.centre, body_j.bound, e.geometry);
+        } else {
+          SuperquadricWarmStart& warm = pair_warm_[k];
+          const double reach = ri + body_j.bound;
+          Vec3 x = Vec3::Zero();
+          double lambda = 1.0;
+          if ((body_j.centre - xi).squaredNorm() >= reach * reach) {
+            // Bounding spheres apart. The slack is not kept up to date meanwhile, so it is
+            // void; the bound it would take from the spheres is ~0 where they start to overlap.
+            if (warm.slack != 0) warm.slack = 0;
+          } else if (warm.slack > 0 &&
+                     (warm.slack -= separation_loss({xi, s.v[i], s.omega[i], ri},
+                                                    {body_j.centre, s.v[j], s.omega[j], body_j.bound}, dt)) > 0) {
+            // known to be apart: no solve while the margin lasts
+          } else if (carry && !sphere_i && !body_j.sphere &&
+                     carry_superquadric_contact(sq_bodies_[i], body_j, {xi, s.v[i], s.omega[i], ri},
+                                                {body_j.centre, s.v[j], s.omega[j], body_j.bound},
+                                                pair_history_[k].overlap, dt, settings_.carry, warm, e.geometry)) {
+            e.touching = true;  // last step's geometry, carried (superquadric_contact.hpp)
+          } else if (const SqScreen screen = screen_superquadric_pair(sq_bodies_[i], body_j, warm, x, lambda);
+                     screen == SqScreen::Warm && !sphere_i && !body_j.sphere) {
+            e.job = static_cast<std::int32_t>(jobs.size());
+            jobs.push_back({static_cast<std::int32_t>(i), j, &warm, x, lambda});
+          } else if (screen != SqScreen::Apart) {
+            const SqResult res = solve_superquadric_pair(sq_bodies_[i], body_j, warm, screen, x, lambda, e.geometry);
+            failures += (res == SqResult::Failed);
+            e.touching = res == SqResult::Touching;
+          }
+        }
+        // Apart with no contact to release: nothing to add (known from the activity byte, as for
+        // spheres, without loading the history).
+        if (e.touching || e.job >= 0 || pair_active_[k] == PairActivity::Active) live.push_back(e);
       }
-      // Apart with no contact to release: nothing to add (known from the activity byte, as for
-      // spheres, without loading the history).
-      if (e.touching || e.job >= 0 || pair_active_[k] == PairActivity::Active) live.push_back(e);
     }
     failures += solve_warm_superquadric_pairs(sq_bodies_, jobs, job_results, job_geometry);
     // The live pairs' forces, kPairLanes at a time, added to the grains in list order.
@@ -325,8 +292,6 @@ void World::compute_pair_contacts(double dt_history) {
         }
         add_lane(lanes, l, sum, e.k);
         pair_active_[e.k] = lanes.touching[l] ? PairActivity::Active : PairActivity::Apart;
-        if (e.job >= 0 && job_results[e.job] == SqResult::Apart)
-          known_apart(e.k, e.i, nlist_.partner[e.k], pair_warm_[e.k].slack, pair_warm_[e.k]);
       }
     }
     if (!live.empty()) add_sums(current, sum);
@@ -342,7 +307,7 @@ void World::compute_pair_contacts(double dt_history) {
   const std::int64_t slabs = static_cast<std::int64_t>(nlist_.slab_start.size()) - 1;
   const std::int64_t run = std::clamp<std::int64_t>(slabs / 16, 2, 8);
   const std::int64_t runs = (slabs + run - 1) / run;
-  auto evaluate_run = [&](std::int64_t r, int phase, std::int64_t& failures, std::int64_t& skipped) {
+  auto evaluate_run = [&](std::int64_t r, int phase, std::int64_t& failures) {
     // The final run has no next run to write into: all of it goes in the first phase.
     const bool final_run = r == runs - 1;
     const std::int64_t last = std::min(slabs, (r + 1) * run) - 1;
@@ -350,7 +315,7 @@ void World::compute_pair_contacts(double dt_history) {
     const std::int64_t end_slab = (phase == 0 && !final_run) ? last : last + 1;
     const std::int64_t first = nlist_.slab_start[first_slab], end = nlist_.slab_start[end_slab];
     if (only_spheres) sphere_range(first, end);
-    else mixed_range(first, end, failures, skipped);
+    else mixed_range(first, end, failures);
   };
   // Each thread owns one block of consecutive runs per phase rather than taking runs as it
   // comes free: its runs are then the grains the integrator's static split gives the same
@@ -381,8 +346,8 @@ void World::compute_pair_contacts(double dt_history) {
                                      cost[phase].begin());
   };
   for (RunBlocks& blocks : run_blocks_) blocks.reset(omp_get_max_threads());
-  std::int64_t failures = 0, skipped = 0;
-#pragma omp parallel reduction(+ : failures, skipped)
+  std::int64_t failures = 0;
+#pragma omp parallel reduction(+ : failures)
   {
     const int t = omp_get_thread_num(), threads = omp_get_num_threads();
     for (int phase = 0; phase < 2; ++phase)
@@ -391,7 +356,7 @@ void World::compute_pair_contacts(double dt_history) {
 #pragma omp barrier
       for (std::int64_t r; (r = run_blocks_[phase].take(t)) >= 0;) {
         const double start = omp_get_wtime();
-        evaluate_run(r, phase, failures, skipped);
+        evaluate_run(r, phase, failures);
         const double took = omp_get_wtime() - start;
         double& seconds = run_seconds_[phase][r];
         seconds = seconds > 0 ? 0.5 * (seconds + took) : took;
@@ -399,32 +364,6 @@ void World::compute_pair_contacts(double dt_history) {
     }
   }
   sq_failures_ += failures;
-  if (has_superquadrics_) {
-    profile_.pair_candidates += static_cast<std::int64_t>(nlist_.entries());
-    profile_.pairs_skipped += skipped;
-    if (verify_skips_) verify_skipped_pairs();
-  }
-}
-
-void World::verify_skipped_pairs() {
-  const std::vector<double>& drift = fill_drift_.drifts();
-  const std::int64_t n = static_cast<std::int64_t>(particles_.size());
-  std::int64_t wrong = 0;
-#pragma omp parallel for schedule(dynamic, 64) reduction(+ : wrong)
-  for (std::int64_t i = 0; i < n; ++i)
-    for (std::int32_t k = nlist_.start[i]; k < nlist_.start[i + 1]; ++k) {
-      const std::int32_t j = nlist_.partner[k];
-      if (!(pair_apart_until_[k] > drift[i] + drift[j])) continue;
-      // Skipped this step, or found apart in it: apart by an exact solve, with no contact open.
-      SuperquadricWarmStart cold;
-      ContactGeometry g;
-      const SqBody& a = sq_bodies_[i];
-      const SqBody& b = sq_bodies_[j];
-      const bool touching = (a.sphere && b.sphere) ? sphere_sphere(a.centre, a.bound, b.centre, b.bound, g)
-                                                   : superquadric_pair(a, b, cold, g) != SqResult::Apart;
-      wrong += touching || pair_active_[k] == PairActivity::Active;
-    }
-  profile_.skips_wrong += wrong;
 }
 
 }  // namespace drumroll::dem

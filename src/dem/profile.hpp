@@ -10,9 +10,6 @@ struct Profile {
   double integrate = 0, walls_move = 0, neighbors = 0, pair_contacts = 0, wall_contacts = 0;
   double ledger = 0, output = 0, coupling = 0;
   std::int64_t rebuilds = 0, sorts = 0;
-  // Super-quadric scenes: pair candidates met, those skipped unread as known apart
-  // (fill_drift.hpp), and, verifying, skipped pairs found touching (must stay 0).
-  std::int64_t pair_candidates = 0, pairs_skipped = 0, skips_wrong = 0;
 };
 
 class ScopedTimer {

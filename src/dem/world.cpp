@@ -185,24 +185,11 @@ void World::rebuild_contacts() {
   pair_history_.resize(entries);
   pair_active_.resize(entries);
   pair_warm_.resize(has_superquadrics_ ? entries : 0);
-  // The margins left to the old list's skipped pairs, against drifts counted in the old order.
-  std::swap(pair_apart_until_, previous_apart_until_);
-  const std::vector<float>& old_until = previous_apart_until_;
-  const std::vector<double>& old_drift = fill_drift_.drifts();
-  const bool carry_until = has_superquadrics_ && old_until.size() == old_history.size() && old_drift.size() == n;
-  pair_apart_until_.resize(has_superquadrics_ ? entries : 0);
   // An entry of the old list exists only if the old list covers these grains.
   const bool carry = !old_history.empty() && old.start.size() == n + 1;
   const bool carry_warm = carry && has_superquadrics_ && old_warm.size() == old_history.size();
   const auto& x = particles_.state.x;
   const auto& q = particles_.state.q;
-  const auto& bound = particles_.props.bound_radius;
-  // The gap between the bounding spheres, rounded down, where they are apart by the pair loop's
-  // own test; 0 where they overlap.
-  auto gap_at_build = [&](std::size_t i, std::int32_t j) {
-    const double reach = bound[i] + bound[j], d2 = (x[j] - x[i]).squaredNorm();
-    return d2 < reach * reach ? 0.0f : rounded_down(std::sqrt(d2) - reach);
-  };
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     for (std::int32_t k = nlist_.start[i]; k < nlist_.start[i + 1]; ++k) {
@@ -212,7 +199,7 @@ void World::rebuild_contacts() {
       if (ko < 0) {
         pair_history_[k] = ContactHistory{};
         pair_active_[k] = PairActivity::Apart;
-        if (has_superquadrics_) pair_warm_[k] = SuperquadricWarmStart{}, pair_apart_until_[k] = gap_at_build(i, j);
+        if (has_superquadrics_) pair_warm_[k] = SuperquadricWarmStart{};
         continue;
       }
       pair_history_[k] = old_history[ko];
@@ -230,21 +217,9 @@ void World::rebuild_contacts() {
         w.plane_body = (q[i].conjugate() * plane).cast<float>();
         w.normal_body.setZero();  // nothing to carry: the next step solves the pair
       }
-      // Where the bounding spheres are apart the pair loop voids the slack at its first look;
-      // it is voided here instead, and the gap itself is the margin (the drifts start from 0).
-      // A contact that has just opened still has its spring to release: it is never skipped.
-      // Elsewhere, a margin left from the old list bounds the distance at the positions before
-      // this step's drift, which was not counted: it becomes the slack, which the pair loop
-      // shrinks by this step's motion before trusting it.
-      const float gap = gap_at_build(i, j);
-      if (gap > 0) w.slack = 0;
-      else if (carry_until && old_until[ko] > 0)
-        w.slack = std::max(w.slack, static_cast<double>(old_until[ko]) - old_drift[a] - old_drift[b]);
-      pair_apart_until_[k] = pair_active_[k] == PairActivity::Active ? 0.0f : gap;
       pair_warm_[k] = w;
     }
   }
-  fill_drift_.restart(has_superquadrics_ ? n : 0);
   build_wall_candidates(old_of_new);
   pair_margin_ = wall_margin_ = settings_.skin;
   pair_growth_ = wall_growth_ = 0;

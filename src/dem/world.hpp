@@ -10,7 +10,6 @@
 #include "dem/contact_lists.hpp"
 #include "dem/contact_params.hpp"
 #include "dem/energy_ledger.hpp"
-#include "dem/fill_drift.hpp"
 #include "dem/neighbor_list.hpp"
 #include "dem/particles.hpp"
 #include "dem/profile.hpp"
@@ -88,15 +87,6 @@ class World {
   void save_state(restart::StateArchive& a) const;
   void restore_state(const restart::StateArchive& a);
 
-  // Super-quadric pair candidates known to be apart are skipped unread while their grains'
-  // drifts against the fill's rigid motion stay below the margin they were known apart by
-  // (fill_drift.hpp); off, every candidate is screened every step, each apart pair's distance
-  // bound shrinking by its own motion. Verifying (tests), every step checks each candidate that
-  // would be skipped with an exact solve; a skipped pair found touching or still active is
-  // counted in profile().skips_wrong.
-  void set_skip_far_pairs(bool on) { skip_far_pairs_ = on; }
-  void set_verify_skips(bool on) { verify_skips_ = on; }
-
   const Profile& profile() const { return profile_; }
   Profile& profile() { return profile_; }  // drivers time their own phases into it
   const NeighborList& neighbors() const { return nlist_; }
@@ -116,7 +106,6 @@ class World {
   void wall_contacts_of(std::size_t i, double dt_history, Vec3& f, Vec3& torque,
                         std::vector<Vec3>& wall_force, std::vector<Vec3>& wall_torque);
   void compute_forces(double dt_history);
-  void verify_skipped_pairs();  // see set_verify_skips
   void mark_active_pairs();  // pair_active_ from pair_history_, after a restore (a rebuild sets it as it carries histories over)
 
   Particles particles_;
@@ -132,22 +121,12 @@ class World {
   std::vector<PairActivity> pair_active_;
   WallContactList wall_list_;
   std::vector<SuperquadricWarmStart> pair_warm_;  // aligned with the list; empty without SQs
-  // With super-quadrics, aligned with the list: a pair last known apart by a distance bound b,
-  // when its grains had drifted D_i and D_j against the fill's rigid motion since the build
-  // (fill_drift_), holds b + D_i + D_j (rounded down); it is apart, and skipped unread, while its
-  // grains' drifts add up to less (fill_drift.hpp). 0 where nothing is known (touching, or not
-  // looked at since the build).
-  std::vector<float> pair_apart_until_;
-  FillDrift fill_drift_;
-  bool skip_far_pairs_ = true;
-  bool verify_skips_ = false;
   // The list and its per-entry arrays before the last rebuild: a rebuild reads the previous
   // ones from here and refills the current ones in place. Kept, not freed, so that a rebuild
   // allocates (and the kernel zero-fills fresh pages) only when the lists grow.
   NeighborList previous_nlist_;
   std::vector<ContactHistory> previous_history_;
   std::vector<SuperquadricWarmStart> previous_warm_;
-  std::vector<float> previous_apart_until_;
   // Per grain when there are super-quadrics, refreshed at the start of each pair pass (which
   // compute_forces runs before the wall pass, which uses them too): the grain prepared for
   // contact tests (rotation matrix, reciprocals; each grain is in about a dozen pairs).

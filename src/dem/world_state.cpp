@@ -99,13 +99,6 @@ void World::save_state(restart::StateArchive& a) const {
     std::copy(v, v + 6, carry.begin() + 6 * k);
   }
   a.put(kC + "pair_warm_carry", carry);
-  a.put(kC + "pair_apart_until", std::vector<double>(pair_apart_until_.begin(), pair_apart_until_.end()));
-  a.put(kC + "fill_drift", fill_drift_.drifts());
-  const RigidVelocity& rigid = fill_drift_.rigid();
-  a.put(kC + "fill_rigid_motion", std::vector<double>{rigid.velocity.x(), rigid.velocity.y(), rigid.velocity.z(),
-                                                      rigid.omega.x(), rigid.omega.y(), rigid.omega.z(),
-                                                      rigid.centre.x(), rigid.centre.y(), rigid.centre.z(),
-                                                      fill_drift_.counting() ? 1.0 : 0.0});
   a.put_int_array(kC + "wall_start", wall_list_.start);
   std::vector<std::int64_t> cand(2 * wall_list_.candidate.size());
   for (std::size_t k = 0; k < wall_list_.candidate.size(); ++k)
@@ -197,21 +190,6 @@ void World::restore_state(const restart::StateArchive& a) {
       w.carried_motion = static_cast<float>(v[4]);
       w.carried_steps = static_cast<std::uint8_t>(v[5]);
     }
-  }
-  // Checkpoints from before the skipped pairs have no margins: nothing is skipped until a pair
-  // is next found apart.
-  pair_apart_until_.assign(has_superquadrics_ ? nlist_.partner.size() : 0, 0.0f);
-  fill_drift_.restart(has_superquadrics_ ? n : 0);
-  if (has_superquadrics_ && a.reals.count(kC + "pair_apart_until")) {
-    const auto& until = a.real_array(kC + "pair_apart_until");
-    const auto& drift = a.real_array(kC + "fill_drift");
-    const auto& rigid = a.real_array(kC + "fill_rigid_motion");
-    if (until.size() != pair_apart_until_.size() || drift.size() != n || rigid.size() != 10)
-      throw restart::CheckpointError("checkpoint entries '" + kC + "pair_apart_until', '" + kC + "fill_drift' or '" + kC +
-                                     "fill_rigid_motion' do not match the pairs and grains");
-    std::copy(until.begin(), until.end(), pair_apart_until_.begin());  // saved from floats: exact
-    const RigidVelocity r{Vec3(rigid[0], rigid[1], rigid[2]), Vec3(rigid[3], rigid[4], rigid[5]), Vec3(rigid[6], rigid[7], rigid[8])};
-    fill_drift_.restore(drift, r, rigid[9] != 0.0, settings_.dt);
   }
   wall_list_ = WallContactList{};
   wall_list_.start = a.int_array_as<std::int32_t>(kC + "wall_start");

@@ -163,10 +163,6 @@ void print_profile(std::ostream& o, const dem::Profile& p, double loop_seconds, 
       << " s  " << std::setw(5) << std::setprecision(1) << (loop_seconds > 0 ? 100 * t / loop_seconds : 0) << " %\n";
   o << std::defaultfloat << "  neighbour rebuilds " << p.rebuilds << ", spatial sorts " << p.sorts << "; "
     << (loop_seconds > 0 ? static_cast<double>(steps) * static_cast<double>(n) / loop_seconds : 0) << " particle-steps/s\n";
-  if (p.pair_candidates > 0)
-    o << "  pair candidates skipped unread (apart since the build by more than their drift): "
-      << std::fixed << std::setprecision(1) << 100.0 * static_cast<double>(p.pairs_skipped) / static_cast<double>(p.pair_candidates)
-      << " %\n" << std::defaultfloat;
 }
 
 }  // namespace drumroll

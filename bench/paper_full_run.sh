@@ -12,6 +12,10 @@ bin=${BIN:-./build/drumroll}
 [ -n "${BIN:-}" ] || bash scripts/build.sh
 bed=$PWD/validation/report/timeline_paper/settled_bed.h5
 out=${OUT:-$PWD/build/bench/paper_full_run}
+if [ -n "$(ls -A "$out" 2>/dev/null)" ] && [ ! -f "$out/log.txt" ]; then
+  echo "paper_full_run.sh: $out exists and holds no earlier run of this script; not overwriting it" >&2
+  exit 1
+fi
 rm -rf "$out"
 mkdir -p "$out"
 start=$(date +%s)

@@ -289,7 +289,7 @@ TEST_CASE("grains resting in contact for 1e6 steps neither creep nor drift", "[s
   for (std::size_t i = 0; i < p.size(); ++i) {
     const std::size_t id = static_cast<std::size_t>(p.props.id[i]);
     if (rolling_on_floor(p, i)) ++rolling;
-    else if (v0[id] > 1e-6) ++moving;  // still rolling when settling ended (after 3 s): not at rest
+    else if (v0[id] > 1e-6) ++moving;  // above settle_speed when settling ended (at 3 s): not at rest
     else creep = std::max(creep, (p.state.x[i] - x0[id]).norm());
   }
   const double drift = residual(w) - r0;

@@ -6,6 +6,7 @@
 # per phase (from --profile); the run's folder keeps log.txt (progress) and summary.json.
 #   BIN=path/to/drumroll bash bench/paper_full_run.sh        # another build (a copy is safest)
 #   OUT=dir CHECKPOINT_EVERY=0.1 bash bench/paper_full_run.sh  # keep a checkpoint every 0.1 s
+#   T_END=0.001 bash bench/paper_full_run.sh                  # a short check of the script
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bin=${BIN:-./build/drumroll}
@@ -20,15 +21,15 @@ rm -rf "$out"
 mkdir -p "$out"
 start=$(date +%s)
 OMP_WAIT_POLICY=PASSIVE $bin run scenarios/ramp_release.toml --threads 2 --profile --out "$out" \
-  --set particles.from="\"$bed\"" --set simulation.t_end=0.9 --set stop.end_run=false \
+  --set particles.from="\"$bed\"" --set simulation.t_end=${T_END:-0.9} --set stop.end_run=false \
   --set output.checkpoint_every=${CHECKPOINT_EVERY:-0} > "$out/log.txt" 2>&1
 end=$(date +%s)
 /usr/bin/python3 - "$out/summary.json" $((end - start)) <<'PY'
 import json, sys
 s = json.load(open(sys.argv[1]))
 p, tp = s['profile_s'], s['this_process']
-print('0.9 s of the paper scene: %d steps of dt = %.3g s in %d s wall (%.1f min), %.3g particle-steps/s' %
-      (tp['steps'], s['dt'], int(sys.argv[2]), int(sys.argv[2]) / 60, tp['particle_steps_per_second']))
+print('%g s of the paper scene: %d steps of dt = %.3g s in %d s wall (%.1f min), %.3g particle-steps/s' %
+      (s['t_end'], tp['steps'], s['dt'], int(sys.argv[2]), int(sys.argv[2]) / 60, tp['particle_steps_per_second']))
 print('  phases [s]: ' + ', '.join('%s %.0f' % (k, v) for k, v in sorted(p.items(), key=lambda kv: -kv[1]) if v > 0.5))
 PY
 tail -n 12 "$out/log.txt"

@@ -261,6 +261,12 @@ std::vector<Vec3> positions_by_id(const dem::Particles& p) {
   return x;
 }
 
+std::vector<double> speeds_by_id(const dem::Particles& p) {
+  std::vector<double> v(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) v[static_cast<std::size_t>(p.props.id[i])] = p.state.v[i].norm();
+  return v;
+}
+
 // Energy not accounted for by the ledger, in J (the balance error times E0).
 double residual(const dem::World& w) { return w.balance_error() * w.initial_energy(); }
 }  // namespace
@@ -279,8 +285,7 @@ TEST_CASE("grains resting in contact for 1e6 steps neither creep nor drift", "[s
   Scene scene = test::scene_from(kResting);
   dem::World& w = *scene.world;
   const auto x0 = positions_by_id(w.particles());
-  std::vector<double> v0(w.particles().size());
-  for (std::size_t i = 0; i < v0.size(); ++i) v0[static_cast<std::size_t>(w.particles().props.id[i])] = w.particles().state.v[i].norm();
+  const auto v0 = speeds_by_id(w.particles());
   const double r0 = residual(w), k0 = w.energy().kinetic();
   for (int k = 0; k < 1000000; ++k) w.step();
   const dem::Particles& p = w.particles();

@@ -216,7 +216,11 @@ void World::compute_wall_contacts(double dt_history) {
 #pragma omp parallel
   {
     std::vector<Vec3> wf(nw), wt(nw);
-#pragma omp for schedule(static)
+    // A chunk costs what its grains near a wall cost, which varies from chunk to chunk: chunks
+    // go to whichever thread is free (in the paper scene's packed bed the wall phase took about
+    // 6 % less, against the integration as a gauge of the host's speed). Each chunk's sums go to
+    // its own slot, so which thread takes it changes no result.
+#pragma omp for schedule(dynamic, 1)
     for (std::size_t c = 0; c < chunks; ++c) {
       std::fill(wf.begin(), wf.end(), Vec3::Zero());
       std::fill(wt.begin(), wt.end(), Vec3::Zero());

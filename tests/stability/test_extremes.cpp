@@ -255,16 +255,12 @@ length = 0.04
 capped = false
 )";
 
-std::vector<Vec3> positions_by_id(const dem::Particles& p) {
-  std::vector<Vec3> x(p.size());
-  for (std::size_t i = 0; i < p.size(); ++i) x[static_cast<std::size_t>(p.props.id[i])] = p.state.x[i];
-  return x;
-}
-
-std::vector<double> speeds_by_id(const dem::Particles& p) {
-  std::vector<double> v(p.size());
-  for (std::size_t i = 0; i < p.size(); ++i) v[static_cast<std::size_t>(p.props.id[i])] = p.state.v[i].norm();
-  return v;
+// value(i) of every grain, indexed by grain id (the arrays are reordered by spatial sorts).
+template <class Value>
+auto by_id(const dem::Particles& p, Value value) {
+  std::vector<decltype(value(std::size_t{0}))> out(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) out[static_cast<std::size_t>(p.props.id[i])] = value(i);
+  return out;
 }
 
 // Energy not accounted for by the ledger, in J (the balance error times E0).
@@ -284,8 +280,9 @@ bool rolling_on_floor(const dem::Particles& p, std::size_t i) {
 TEST_CASE("grains resting in contact for 1e6 steps neither creep nor drift", "[stability][long]") {
   Scene scene = test::scene_from(kResting);
   dem::World& w = *scene.world;
-  const auto x0 = positions_by_id(w.particles());
-  const auto v0 = speeds_by_id(w.particles());
+  const dem::Particles& start = w.particles();
+  const auto x0 = by_id(start, [&](std::size_t i) { return Vec3(start.state.x[i]); });
+  const auto v0 = by_id(start, [&](std::size_t i) { return start.state.v[i].norm(); });
   const double r0 = residual(w), k0 = w.energy().kinetic();
   for (int k = 0; k < 1000000; ++k) w.step();
   const dem::Particles& p = w.particles();

@@ -76,6 +76,21 @@ void load_lane(PairLanes& p, int l, const ParticleState& s, const ParticleProper
   p.damping[l] = h.damping;
 }
 
+// The same from the grains' motion records (mixed loop: the geometry is given, so the bounding
+// radii are not needed).
+void load_lane(PairLanes& p, int l, const GrainMotion& a, const GrainMotion& b, const ContactHistory& h) {
+  for (int d = 0; d < 3; ++d) {
+    p.xi[d][l] = a.x[d], p.xj[d][l] = b.x[d];
+    p.vi[d][l] = a.v[d], p.wi[d][l] = a.omega[d];
+    p.vj[d][l] = b.v[d], p.wj[d][l] = b.omega[d];
+    p.vi_end[d][l] = a.v_end[d], p.wi_end[d][l] = a.omega_end[d];
+    p.vj_end[d][l] = b.v_end[d], p.wj_end[d][l] = b.omega_end[d];
+    p.spring[d][l] = h.xi[d];
+  }
+  p.inv_mi[l] = a.inv_mass, p.inv_mj[l] = b.inv_mass;
+  p.damping[l] = h.damping;
+}
+
 Vec3 lane_vec(const double (&lanes)[3][kPairLanes], int l) {
   return Vec3(lanes[0][l], lanes[1][l], lanes[2][l]);
 }
@@ -94,12 +109,15 @@ void World::compute_pair_contacts(double dt_history) {
   const bool only_spheres = !has_superquadrics_;
   // Not at initialisation (dt_history 0): the first forces come from exact solves.
   const bool carry = settings_.carry.steps > 0 && dt_history > 0;
-  if (has_superquadrics_) sq_bodies_.resize(n);
+  if (has_superquadrics_) sq_bodies_.resize(n), motion_.resize(n);
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
     s.f[i] = pr.mass[i] * gravity;
     s.torque[i] = Vec3::Zero();
-    if (has_superquadrics_) sq_bodies_[i] = superquadric_body(particles_, i);
+    if (has_superquadrics_) {
+      sq_bodies_[i] = superquadric_body(particles_, i);
+      motion_[i] = {s.v[i], s.omega[i], s.x[i], s.v_end[i], s.omega_end[i], pr.inv_mass[i]};
+    }
   }
 
   // What a pair's contact adds to its two grains (i's share into sum, j's into its arrays): the
@@ -213,12 +231,12 @@ void World::compute_pair_contacts(double dt_history) {
           __builtin_prefetch(body);
           __builtin_prefetch(body + 64);
           __builtin_prefetch(body + 128);
-          __builtin_prefetch(&s.v[ja]);
-          __builtin_prefetch(&s.omega[ja]);
+          __builtin_prefetch(&motion_[ja]);
           __builtin_prefetch(&pair_warm_[k + kScreenAhead]);
         }
         const std::int32_t j = nlist_.partner[k];
         const SqBody& body_j = sq_bodies_[j];  // its centre and bounding radius: those of s and pr
+        const GrainMotion& mj = motion_[j];  // its v and omega
         LivePair e{static_cast<std::int32_t>(i), k, -1, false, {}};
         if (sphere_i && body_j.sphere) {
           e.touching = sphere_sphere(xi, ri, body_j.centre, body_j.bound, e.geometry);
@@ -233,11 +251,11 @@ void World::compute_pair_contacts(double dt_history) {
             if (warm.slack != 0) warm.slack = 0;
           } else if (warm.slack > 0 &&
                      (warm.slack -= separation_loss({xi, s.v[i], s.omega[i], ri},
-                                                    {body_j.centre, s.v[j], s.omega[j], body_j.bound}, dt)) > 0) {
+                                                    {body_j.centre, mj.v, mj.omega, body_j.bound}, dt)) > 0) {
             // known to be apart: no solve while the margin lasts
           } else if (carry && !sphere_i && !body_j.sphere &&
                      carry_superquadric_contact(sq_bodies_[i], body_j, {xi, s.v[i], s.omega[i], ri},
-                                                {body_j.centre, s.v[j], s.omega[j], body_j.bound},
+                                                {body_j.centre, mj.v, mj.omega, body_j.bound},
                                                 pair_history_[k].overlap, dt, settings_.carry, warm, e.geometry)) {
             e.touching = true;  // last step's geometry, carried (superquadric_contact.hpp)
           } else if (const SqScreen screen = screen_superquadric_pair(sq_bodies_[i], body_j, warm, x, lambda);
@@ -270,15 +288,15 @@ void World::compute_pair_contacts(double dt_history) {
           __builtin_prefetch(&pair_history_[ahead.k]);
           __builtin_prefetch(&s.f[ja], 1);
           __builtin_prefetch(&s.torque[ja], 1);
-          __builtin_prefetch(&s.v_end[ja]);
-          __builtin_prefetch(&s.omega_end[ja]);
+          __builtin_prefetch(&motion_[ja]);
+          __builtin_prefetch(reinterpret_cast<const char*>(&motion_[ja]) + 64);
           __builtin_prefetch(&diss[kNormalDashpotPP][ja], 1);
           __builtin_prefetch(&diss[kTangentialDashpotPP][ja], 1);
           __builtin_prefetch(&diss[kSlidingPP][ja], 1);
         }
         const bool job = e.job >= 0;
         const ContactGeometry& g = job ? job_geometry[e.job] : e.geometry;
-        load_lane(lanes, l, s, pr, e.i, nlist_.partner[e.k], pair_history_[e.k]);
+        load_lane(lanes, l, motion_[e.i], motion_[nlist_.partner[e.k]], pair_history_[e.k]);
         lanes.touching[l] = job ? job_results[e.job] == SqResult::Touching : e.touching;
         for (int d = 0; d < 3; ++d) lanes.normal[d][l] = g.normal[d], lanes.point[d][l] = g.point[d];
         lanes.overlap[l] = g.overlap;

@@ -12,10 +12,22 @@
 #include <limits>
 
 #include "dem/contact_params.hpp"
+#include "dem/math.hpp"
 
 namespace drumroll::dem {
 
 inline constexpr int kPairLanes = 8;
+
+// What the pair pass reads of a grain's motion, copied from the particle arrays once a step:
+// two cache lines instead of one in each of six arrays. The force pass gathers it for both grains
+// of every touching pair, the screening's slack and carry read v and omega of the first line.
+// Paper scene right after release (t = 0.1 s, 800 steps, 2 threads, five interleaved rounds):
+// pair phase over integration phase 6.45-6.71 against 6.54-7.13 gathered from the arrays.
+struct alignas(64) GrainMotion {
+  Vec3 v, omega, x, v_end, omega_end;  // at t(n+1/2), x at t(n+1), the predictions at t(n+1)
+  double inv_mass;
+};
+static_assert(sizeof(GrainMotion) == 128);
 
 struct PairLanes {
   static constexpr int W = kPairLanes;

@@ -11,6 +11,7 @@
 #include "dem/contact_params.hpp"
 #include "dem/energy_ledger.hpp"
 #include "dem/neighbor_list.hpp"
+#include "dem/pair_lanes.hpp"
 #include "dem/particles.hpp"
 #include "dem/profile.hpp"
 #include "dem/run_blocks.hpp"
@@ -131,6 +132,8 @@ class World {
   // compute_forces runs before the wall pass, which uses them too): the grain prepared for
   // contact tests (rotation matrix, reciprocals; each grain is in about a dozen pairs).
   std::vector<SqBody> sq_bodies_;
+  // Per grain, refreshed with sq_bodies_: its motion in two cache lines (pair_lanes.hpp).
+  std::vector<GrainMotion> motion_;
   // Per run of slabs and phase of the pair pass, the time its evaluation took (smoothed over
   // steps), and scratch for their running sums: what the threads' shares are balanced on.
   std::vector<double> run_seconds_[2], run_cost_prefix_[2];

@@ -132,7 +132,8 @@ class World {
   // compute_forces runs before the wall pass, which uses them too): the grain prepared for
   // contact tests (rotation matrix, reciprocals; each grain is in about a dozen pairs).
   std::vector<SqBody> sq_bodies_;
-  // Per grain, refreshed with sq_bodies_: its motion in two cache lines (pair_lanes.hpp).
+  // Per grain, refreshed with sq_bodies_: its motion in two cache lines (pair_lanes.hpp), read
+  // by the pair pass and the wall pass.
   std::vector<GrainMotion> motion_;
   // Per run of slabs and phase of the pair pass, the time its evaluation took (smoothed over
   // steps), and scratch for their running sums: what the threads' shares are balanced on.

@@ -15,7 +15,7 @@
 // Scenes with super-quadrics go in three passes per range: screening in list order (what needs
 // no solve is settled there, and cold starts are solved), the warm-started solves eight at a
 // time (superquadric_pair_lanes.hpp), then the live pairs' forces in lanes as for spheres, in
-// list order.
+// list order, both grains' motion gathered from their two-line records (GrainMotion).
 #include <omp.h>
 
 #include <algorithm>

@@ -21,8 +21,9 @@ inline constexpr int kPairLanes = 8;
 // What the pair pass reads of a grain's motion, copied from the particle arrays once a step:
 // two cache lines instead of one in each of six arrays. The force pass gathers it for both grains
 // of every touching pair, the screening's slack and carry read v and omega of the first line.
-// Paper scene right after release (t = 0.1 s, 800 steps, 2 threads, five interleaved rounds):
-// pair phase over integration phase 6.45-6.71 against 6.54-7.13 gathered from the arrays.
+// Paper scene, 800 steps on 2 threads, six interleaved rounds each (bench/README.md): the loop
+// took 6 % less time in the packed bed after release (t = 0.1 s) and 5 % less at the end
+// (t = 0.9 s), 3 % more at t = 0.3 s, where few pairs touch and the copy barely pays back.
 struct alignas(64) GrainMotion {
   Vec3 v, omega, x, v_end, omega_end;  // at t(n+1/2), x at t(n+1), the predictions at t(n+1)
   double inv_mass;

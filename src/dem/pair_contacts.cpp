@@ -116,7 +116,7 @@ void World::compute_pair_contacts(double dt_history) {
     s.torque[i] = Vec3::Zero();
     if (has_superquadrics_) {
       sq_bodies_[i] = superquadric_body(particles_, i);
-      motion_[i] = {s.v[i], s.omega[i], s.x[i], s.v_end[i], s.omega_end[i], pr.inv_mass[i]};
+      motion_[i] = motion_from_arrays(i);
     }
   }
 

@@ -118,15 +118,13 @@ void World::wall_contacts_of(std::size_t i, double dt_history, Vec3& f, Vec3& to
   // With super-quadrics the pair pass has copied the grain's motion into two cache lines
   // (motion_), which this pass, visiting only the grains near a wall, reads instead of five
   // arrays.
-  const bool packed = !motion_.empty();
-  const Vec3 x = packed ? motion_[i].x : s.x[i];
-  const Vec3 v = packed ? motion_[i].v : s.v[i], omega = packed ? motion_[i].omega : s.omega[i];
-  const Vec3 v_end = packed ? motion_[i].v_end : s.v_end[i], w_end = packed ? motion_[i].omega_end : s.omega_end[i];
+  const GrainMotion motion = motion_.empty() ? motion_from_arrays(i) : motion_[i];
+  const Vec3& x = motion.x;
   auto apply = [&](const Wall& w, std::size_t widx, const ContactGeometry& g, ContactHistory& h) {
     const Vec3 arm = g.point - x;
     const Vec3 vwall = w.velocity_at(g.point);
-    const Vec3 vrel_half = v + omega.cross(arm) - vwall;
-    const Vec3 vrel_end = v_end + w_end.cross(arm) - vwall;
+    const Vec3 vrel_half = motion.v + motion.omega.cross(arm) - vwall;
+    const Vec3 vrel_end = motion.v_end + motion.omega_end.cross(arm) - vwall;
     if (h.damping == 0.0) h.damping = normal_damping(pw_law_, m);
     const ContactResult c = contact_force(pw_law_, g, vrel_half, vrel_end, h.damping, dt_history, h.xi);
     h.overlap = g.overlap;

@@ -135,6 +135,10 @@ class World {
   // Per grain, refreshed with sq_bodies_: its motion in two cache lines (pair_lanes.hpp), read
   // by the pair pass and the wall pass.
   std::vector<GrainMotion> motion_;
+  GrainMotion motion_from_arrays(std::size_t i) const {
+    const ParticleState& s = particles_.state;
+    return {s.v[i], s.omega[i], s.x[i], s.v_end[i], s.omega_end[i], particles_.props.inv_mass[i]};
+  }
   // Per run of slabs and phase of the pair pass, the time its evaluation took (smoothed over
   // steps), and scratch for their running sums: what the threads' shares are balanced on.
   std::vector<double> run_seconds_[2], run_cost_prefix_[2];

@@ -315,15 +315,30 @@ bool carry_superquadric_contact(const SqBody& A, const SqBody& B, const StepMoti
   // Only a pair that touched at the last step (a pair found apart by its bounding spheres keeps
   // its warm start, and its history's overlap is 0).
   if (!(overlap > 0) || warm.carried_steps >= limits.steps || !warm.valid || warm.normal_body.isZero()) return false;
-  const Vec3 n = (A.rotation * warm.normal_body.cast<double>()).normalized();
+  // Stored from a unit vector, the normal is off unit length by the float rounding only
+  // (|n|^2 = 1 + d, |d| < 2e-7): one Newton step for 1/|n|, 1 - d/2, leaves an error of
+  // 3 d^2 / 8 < 2e-14, without the latency of a square root and a division.
+  Vec3 n = A.rotation * warm.normal_body.cast<double>();
+  n *= 1.5 - 0.5 * n.squaredNorm();
   const Vec3 p = A.centre + A.rotation * warm.midway_body + static_cast<double>(warm.point_shift) * n;
-  // A's surface point at p against B's.
-  const Vec3 u = (ma.v + ma.omega.cross(p - ma.centre)) - (mb.v + mb.omega.cross(p - mb.centre));
+  // A's surface point at p against B's, written out per component: with Eigen's cross products
+  // GCC paired the components through stack stores that the loads could not be forwarded from,
+  // and the stalls were a quarter of this function's time (perf, 2026-12-20).
+  const double ra[3] = {p[0] - ma.centre[0], p[1] - ma.centre[1], p[2] - ma.centre[2]};
+  const double rb[3] = {p[0] - mb.centre[0], p[1] - mb.centre[1], p[2] - mb.centre[2]};
+  const Vec3 &wa = ma.omega, &wb = mb.omega;
+  const double u[3] = {
+      (ma.v[0] - mb.v[0]) + (wa[1] * ra[2] - wa[2] * ra[1]) - (wb[1] * rb[2] - wb[2] * rb[1]),
+      (ma.v[1] - mb.v[1]) + (wa[2] * ra[0] - wa[0] * ra[2]) - (wb[2] * rb[0] - wb[0] * rb[2]),
+      (ma.v[2] - mb.v[2]) + (wa[0] * ra[1] - wa[1] * ra[0]) - (wb[0] * rb[1] - wb[1] * rb[0])};
+  const double w[3] = {wa[0] - wb[0], wa[1] - wb[1], wa[2] - wb[2]};
+  const double u_norm = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+  const double w_norm = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
   // The normal, kept in A's frame, turns against B's surface with the relative rotation; as a
   // distance, by that angle times the grains' mean bounding radius.
-  const double moved = warm.carried_motion + dt * (u.norm() + (ma.omega - mb.omega).norm() * 0.5 * (A.bound + B.bound));
+  const double moved = warm.carried_motion + dt * (u_norm + w_norm * 0.5 * (A.bound + B.bound));
   if (!(moved <= limits.motion * std::min(A.bound, B.bound))) return false;
-  const double carried = overlap - dt * u.dot(n);  // n points from B into A: A moving along -n presses in
+  const double carried = overlap - dt * (u[0] * n[0] + u[1] * n[1] + u[2] * n[2]);  // n points from B into A: A moving along -n presses in
   if (!(carried > 0)) return false;
   g.normal = n;
   g.point = p;

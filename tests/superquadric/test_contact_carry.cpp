@@ -117,6 +117,8 @@ TEST_CASE("a carried contact is the exact one to second order in the surfaces' m
       worst_normal[m] = std::max(worst_normal[m], angle(carried.normal, e.g.normal) / motions[m]);
       worst_point[m] = std::max(worst_point[m], (carried.point - e.g.point).norm() / (motions[m] * size));
       CHECK(warm.carried_steps == 1);
+      // Unit length again after the single-precision store (one Newton step: error < 2e-14).
+      CHECK(std::abs(carried.normal.norm() - 1.0) < 1e-13);
     }
   }
   INFO("overlap error / (motion^2 size): " << worst_overlap[0] << ", " << worst_overlap[1]);

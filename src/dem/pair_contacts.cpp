@@ -250,13 +250,15 @@ void World::compute_pair_contacts(double dt_history) {
             // void; the bound it would take from the spheres is ~0 where they start to overlap.
             if (warm.slack != 0) warm.slack = 0;
           } else if (warm.slack > 0 &&
-                     (warm.slack -= separation_loss({xi, s.v[i], s.omega[i], ri},
-                                                    {body_j.centre, mj.v, mj.omega, body_j.bound}, dt)) > 0) {
-            // known to be apart: no solve while the margin lasts
+                     (warm.slack = std::max(warm.slack - separation_loss({xi, s.v[i], s.omega[i], ri},
+                                                                         {body_j.centre, mj.v, mj.omega, body_j.bound}, dt),
+                                            0.0)) > 0) {
+            // Known to be apart: no solve while the margin lasts. (A spent margin is 0, not
+            // negative: a negative slack is a touching pair's overlap, for the carry.)
           } else if (carry && !sphere_i && !body_j.sphere &&
                      carry_superquadric_contact(sq_bodies_[i], body_j, {xi, s.v[i], s.omega[i], ri},
-                                                {body_j.centre, mj.v, mj.omega, body_j.bound},
-                                                pair_history_[k].overlap, dt, settings_.carry, warm, e.geometry)) {
+                                                {body_j.centre, mj.v, mj.omega, body_j.bound}, dt,
+                                                settings_.carry, warm, e.geometry)) {
             e.touching = true;  // last step's geometry, carried (superquadric_contact.hpp)
           } else if (const SqScreen screen = screen_superquadric_pair(sq_bodies_[i], body_j, warm, x, lambda);
                      screen == SqScreen::Warm && !sphere_i && !body_j.sphere) {

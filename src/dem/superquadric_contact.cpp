@@ -302,6 +302,7 @@ SqResult solve_superquadric_pair(const SqBody& A, const SqBody& B, SuperquadricW
   }
   if (!converged) {
     warm.valid = false;
+    warm.slack = 0;
     warm.plane_body.setZero();
     warm.normal_body.setZero();
     return SqResult::Failed;
@@ -310,10 +311,9 @@ SqResult solve_superquadric_pair(const SqBody& A, const SqBody& B, SuperquadricW
 }
 
 bool carry_superquadric_contact(const SqBody& A, const SqBody& B, const StepMotion& ma, const StepMotion& mb,
-                                double overlap, double dt, const CarryLimits& limits, SuperquadricWarmStart& warm,
-                                ContactGeometry& g) {
-  // Only a pair that touched at the last step (a pair found apart by its bounding spheres keeps
-  // its warm start, and its history's overlap is 0).
+                                double dt, const CarryLimits& limits, SuperquadricWarmStart& warm, ContactGeometry& g) {
+  // Only a pair that touched at the last step (a pair found apart keeps a slack of 0 or more).
+  const double overlap = -warm.slack;
   if (!(overlap > 0) || warm.carried_steps >= limits.steps || !warm.valid || warm.normal_body.isZero()) return false;
   // Stored from a unit vector, the normal is off unit length by the float rounding only
   // (|n|^2 = 1 + d, |d| < 2e-7): one Newton step for 1/|n|, 1 - d/2, leaves an error of
@@ -343,6 +343,7 @@ bool carry_superquadric_contact(const SqBody& A, const SqBody& B, const StepMoti
   g.normal = n;
   g.point = p;
   g.overlap = carried;
+  warm.slack = -carried;
   warm.carried_motion = static_cast<float>(moved);
   ++warm.carried_steps;
   return true;

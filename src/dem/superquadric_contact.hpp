@@ -55,8 +55,11 @@ inline SqBody superquadric_body(const Particles& p, std::size_t i) {
 struct SuperquadricWarmStart {
   Vec3 midway_body = Vec3::Zero();  // last midway point in the lower-index grain's body frame
   double lambda = 1.0;
-  // A lower bound on the distance between the two grains [m]. It shrinks with the grains'
-  // motion; while positive no solve is needed.
+  // Apart: a lower bound on the distance between the two grains [m]. It shrinks with the
+  // grains' motion; while positive no solve is needed. Touching: minus the last overlap, for
+  // carry_superquadric_contact, which so finds it in the line the screening has already
+  // fetched; the pair's history, loaded there for its overlap, missed the cache while few pairs
+  // touched (perf, 2026-12-20: 7 % of the step at t = 0.3 s).
   double slack = 0.0;
   // The last solve's separating direction (common normal, from the higher-index grain into the
   // lower-index one) in the lower-index grain's body frame, kept while the pair is apart; zero
@@ -116,13 +119,12 @@ struct CarryLimits {
 // changes by the normal force's work over the step, to first order). What is neglected is
 // second order in the relative motion s since the exact solve: ~ kappa s^2 / 2 in the overlap and
 // ~ kappa s in the normal (kappa the surfaces' curvature). Returns false, touching nothing,
-// when the pair must be solved: apart at the last step (overlap 0), no geometry kept, carried
-// limits.steps times already, moved further than limits.motion, or the carried overlap no longer
-// positive. overlap: the pair's at the last step; ma, mb: this step's motions (the drift
-// velocities).
+// when the pair must be solved: apart at the last step (warm.slack not negative), no geometry
+// kept, carried limits.steps times already, moved further than limits.motion, or the carried
+// overlap no longer positive. The last step's overlap is -warm.slack; ma, mb: this step's
+// motions (the drift velocities).
 bool carry_superquadric_contact(const SqBody& a, const SqBody& b, const StepMotion& ma, const StepMotion& mb,
-                                double overlap, double dt, const CarryLimits& limits, SuperquadricWarmStart& warm,
-                                ContactGeometry& g);
+                                double dt, const CarryLimits& limits, SuperquadricWarmStart& warm, ContactGeometry& g);
 
 // Gauge value, gradient and (optionally) Hessian at the world point x.
 struct Gauge {

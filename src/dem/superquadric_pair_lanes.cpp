@@ -233,7 +233,6 @@ SqResult finish_lane(const SqMidwayLanes& p, int l, const SqBody& A, const SqBod
     warm.normal_body.setZero();
     return SqResult::Apart;
   }
-  warm.slack = 0.0;
   warm.plane_body.setZero();
   const Vec3 x(p.x[0][l], p.x[1][l], p.x[2][l]), n(f.normal[0][l], f.normal[1][l], f.normal[2][l]);
   auto grad = [l](const SqMidwayLanes::Grain& b) { return Vec3(b.grad[0][l], b.grad[1][l], b.grad[2][l]); };
@@ -244,6 +243,7 @@ SqResult finish_lane(const SqMidwayLanes& p, int l, const SqBody& A, const SqBod
   g.normal = n;
   g.overlap = ta + tb;
   g.point = x + 0.5 * (tb - ta) * n;
+  warm.slack = g.overlap > 0 ? -g.overlap : 0.0;  // a touching pair's overlap, for the carry
   // What carry_superquadric_contact needs (the midway point is already in A's frame).
   warm.normal_body = (A.rotation.transpose() * n).cast<float>();
   warm.point_shift = static_cast<float>(0.5 * (tb - ta));

@@ -84,8 +84,9 @@ void World::save_state(restart::StateArchive& a) const {
     const double v[6] = {w.midway_body.x(), w.midway_body.y(), w.midway_body.z(), w.lambda, w.slack, w.valid ? 1.0 : 0.0};
     std::copy(v, v + 6, warm.begin() + 6 * k);
   }
-  // "pair_warm_distance": the slack is a distance [m]; "pair_warm" (older checkpoints) held it in
-  // gauge units.
+  // "pair_warm_distance": the slack is a distance [m] (minus the overlap while the pair touches;
+  // older checkpoints held 0 there, and their touching pairs are solved again once); "pair_warm"
+  // (older still) held it in gauge units.
   a.put(kC + "pair_warm_distance", warm);
   std::vector<double> plane(3 * pair_warm_.size());
   for (std::size_t k = 0; k < pair_warm_.size(); ++k)

@@ -107,8 +107,7 @@ TEST_CASE("a carried contact is the exact one to second order in the surfaces' m
       SuperquadricWarmStart warm = p.warm;
       ContactGeometry carried;
       const bool ok = carry_superquadric_contact(A, B, {A.centre, ma.v, ma.omega, A.bound},
-                                                 {B.centre, mb.v, mb.omega, B.bound}, p.g.overlap, dt, kAlways, warm,
-                                                 carried);
+                                                 {B.centre, mb.v, mb.omega, B.bound}, dt, kAlways, warm, carried);
       // Pressed in by more than either motion moves them: touching before and after.
       REQUIRE(e.result == SqResult::Touching);
       REQUIRE(ok);
@@ -144,7 +143,7 @@ TEST_CASE("a pair moving as one rigid body carries its geometry unchanged", "[su
     ContactGeometry carried;
     const SqBody A = a1.at(), B = b1.at();
     REQUIRE(carry_superquadric_contact(A, B, {A.centre, ma.v, ma.omega, A.bound}, {B.centre, mb.v, mb.omega, B.bound},
-                                       p.g.overlap, dt, kAlways, warm, carried));
+                                       dt, kAlways, warm, carried));
     // Second order: the centres' finite turn over the step, ~ (omega dt)^2 of the distance.
     CHECK(carried.overlap == Approx(p.g.overlap).epsilon(1e-4));
     // The normal turned with the pair: what the exact solve finds there (to its own accuracy).
@@ -168,18 +167,20 @@ TEST_CASE("a carried contact goes back to an exact solve at its limits", "[super
     CHECK(p.warm.carried_steps == 0);
     CHECK(p.warm.carried_motion == 0);
     CHECK_FALSE(p.warm.normal_body.isZero());
+    CHECK(p.warm.slack == -p.g.overlap);  // where the carry reads the last overlap
     SuperquadricWarmStart warm = p.warm;
     const CarryLimits three{3, 1e-3};
     for (int step = 1; step <= 3; ++step) {
-      REQUIRE(carry_superquadric_contact(A, B, still_a, still_b, p.g.overlap, dt, three, warm, g));
+      REQUIRE(carry_superquadric_contact(A, B, still_a, still_b, dt, three, warm, g));
       CHECK(warm.carried_steps == step);
       CHECK(g.overlap == p.g.overlap);  // nothing moved
+      CHECK(warm.slack == -g.overlap);
     }
-    CHECK_FALSE(carry_superquadric_contact(A, B, still_a, still_b, p.g.overlap, dt, three, warm, g));
+    CHECK_FALSE(carry_superquadric_contact(A, B, still_a, still_b, dt, three, warm, g));
   }
   SECTION("steps 0: never carried") {
     SuperquadricWarmStart warm = p.warm;
-    CHECK_FALSE(carry_superquadric_contact(A, B, still_a, still_b, p.g.overlap, dt, CarryLimits{0, 1.0}, warm, g));
+    CHECK_FALSE(carry_superquadric_contact(A, B, still_a, still_b, dt, CarryLimits{0, 1.0}, warm, g));
   }
   SECTION("the surfaces' motion adds up to the limit") {
     SuperquadricWarmStart warm = p.warm;
@@ -187,31 +188,35 @@ TEST_CASE("a carried contact goes back to an exact solve at its limits", "[super
     const Vec3 side = p.g.normal.unitOrthogonal();
     const StepMotion sliding{A.centre, speed * side, Vec3::Zero(), A.bound};
     const CarryLimits limits{10, 1e-4};
-    CHECK(carry_superquadric_contact(A, B, sliding, still_b, p.g.overlap, dt, limits, warm, g));
+    CHECK(carry_superquadric_contact(A, B, sliding, still_b, dt, limits, warm, g));
     CHECK(warm.carried_motion == Approx(0.4e-4 * size).epsilon(1e-6));
-    CHECK(carry_superquadric_contact(A, B, sliding, still_b, p.g.overlap, dt, limits, warm, g));
-    CHECK_FALSE(carry_superquadric_contact(A, B, sliding, still_b, p.g.overlap, dt, limits, warm, g));
+    CHECK(carry_superquadric_contact(A, B, sliding, still_b, dt, limits, warm, g));
+    CHECK_FALSE(carry_superquadric_contact(A, B, sliding, still_b, dt, limits, warm, g));
     // A relative rotation counts at the grains' mean bounding radius: A turning about the
     // contact point, which stays still.
     SuperquadricWarmStart turning_warm = p.warm;
     const Vec3 omega = (0.4e-4 * size / (0.5 * (A.bound + B.bound) * dt)) * p.g.normal;
     const StepMotion turning{A.centre, -omega.cross(p.g.point - A.centre), omega, A.bound};
-    REQUIRE(carry_superquadric_contact(A, B, turning, still_b, p.g.overlap, dt, limits, turning_warm, g));
+    REQUIRE(carry_superquadric_contact(A, B, turning, still_b, dt, limits, turning_warm, g));
     CHECK(turning_warm.carried_motion == Approx(0.4e-4 * size).epsilon(1e-4));
   }
   SECTION("a carried overlap that would not be positive is solved") {
     SuperquadricWarmStart warm = p.warm;
     // A leaving B along the normal by more than the overlap in one step.
     const StepMotion leaving{A.centre, (2.0 * p.g.overlap / dt) * p.g.normal, Vec3::Zero(), A.bound};
-    CHECK_FALSE(carry_superquadric_contact(A, B, leaving, still_b, p.g.overlap, dt, kAlways, warm, g));
+    CHECK_FALSE(carry_superquadric_contact(A, B, leaving, still_b, dt, kAlways, warm, g));
     // Pressing in, the overlap grows by the normal speed times dt.
     const StepMotion pressing{A.centre, -(0.1 * p.g.overlap / dt) * p.g.normal, Vec3::Zero(), A.bound};
-    REQUIRE(carry_superquadric_contact(A, B, pressing, still_b, p.g.overlap, dt, kAlways, warm, g));
+    REQUIRE(carry_superquadric_contact(A, B, pressing, still_b, dt, kAlways, warm, g));
     CHECK(g.overlap == Approx(1.1 * p.g.overlap).epsilon(1e-6));
+    // The next carry starts from the carried overlap.
+    REQUIRE(carry_superquadric_contact(A, B, pressing, still_b, dt, kAlways, warm, g));
+    CHECK(g.overlap == Approx(1.2 * p.g.overlap).epsilon(1e-6));
   }
   SECTION("a pair apart at the last step is not carried, and a solve that finds it apart keeps nothing") {
     SuperquadricWarmStart warm = p.warm;
-    CHECK_FALSE(carry_superquadric_contact(A, B, still_a, still_b, 0.0, dt, kAlways, warm, g));
+    warm.slack = 0.0;  // as a solve that found the pair apart leaves it
+    CHECK_FALSE(carry_superquadric_contact(A, B, still_a, still_b, dt, kAlways, warm, g));
     // B drawn back along the normal to a gap of 1e-3 of the grain, the bounding spheres still
     // overlapping: the solve runs and finds the pair apart.
     const SqBody back = body(B.centre - (p.g.overlap + 1e-3 * size) * p.g.normal, p.b.shape.q, p.b.shape.half_axes,
@@ -220,5 +225,6 @@ TEST_CASE("a carried contact goes back to an exact solve at its limits", "[super
     ContactGeometry apart;
     REQUIRE(superquadric_pair(A, back, warm, apart) == SqResult::Apart);
     CHECK(warm.normal_body.isZero());
+    CHECK(warm.slack >= 0.0);  // nothing for a carry to read as an overlap
   }
 }

@@ -224,6 +224,7 @@ void World::compute_pair_contacts(double dt_history) {
       const bool sphere_i = pr.shape[i] == ShapeKind::Sphere;
       const Vec3 xi = s.x[i];
       const double ri = pr.bound_radius[i];
+      const StepMotion motion_i{xi, s.v[i], s.omega[i], ri};  // for the slack and the carry
       for (std::int32_t k = nlist_.start[i]; k < nlist_.start[i + 1]; ++k) {
         if (k + kScreenAhead < entries) {
           const std::int32_t ja = nlist_.partner[k + kScreenAhead];
@@ -250,13 +251,13 @@ void World::compute_pair_contacts(double dt_history) {
             // void; the bound it would take from the spheres is ~0 where they start to overlap.
             if (warm.slack != 0) warm.slack = 0;
           } else if (warm.slack > 0 &&
-                     (warm.slack = std::max(warm.slack - separation_loss({xi, s.v[i], s.omega[i], ri},
-                                                                         {body_j.centre, mj.v, mj.omega, body_j.bound}, dt),
-                                            0.0)) > 0) {
+                     (warm.slack = std::max(
+                          warm.slack - separation_loss(motion_i, {body_j.centre, mj.v, mj.omega, body_j.bound}, dt),
+                          0.0)) > 0) {
             // Known to be apart: no solve while the margin lasts. (A spent margin is 0, not
             // negative: a negative slack is a touching pair's overlap, for the carry.)
           } else if (carry && !sphere_i && !body_j.sphere &&
-                     carry_superquadric_contact(sq_bodies_[i], body_j, {xi, s.v[i], s.omega[i], ri},
+                     carry_superquadric_contact(sq_bodies_[i], body_j, motion_i,
                                                 {body_j.centre, mj.v, mj.omega, body_j.bound}, dt,
                                                 settings_.carry, warm, e.geometry)) {
             e.touching = true;  // last step's geometry, carried (superquadric_contact.hpp)

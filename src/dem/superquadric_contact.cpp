@@ -338,7 +338,8 @@ bool carry_superquadric_contact(const SqBody& A, const SqBody& B, const StepMoti
   // distance, by that angle times the grains' mean bounding radius.
   const double moved = warm.carried_motion + dt * (u_norm + w_norm * 0.5 * (A.bound + B.bound));
   if (!(moved <= limits.motion * std::min(A.bound, B.bound))) return false;
-  const double carried = overlap - dt * (u[0] * n[0] + u[1] * n[1] + u[2] * n[2]);  // n points from B into A: A moving along -n presses in
+  // n points from B into A: A moving along -n presses in.
+  const double carried = overlap - dt * (u[0] * n[0] + u[1] * n[1] + u[2] * n[2]);
   if (!(carried > 0)) return false;
   g.normal = n;
   g.point = p;

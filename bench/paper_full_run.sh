@@ -3,7 +3,10 @@
 # super-quadrics, free rolling, the publication step 0.15 of critical) from the settled bed kept
 # in validation/report/timeline_paper/, 0.9 s of simulated motion on 2 threads. About an hour:
 # stop every other run on the machine first. Prints the wall time, the throughput and the time
-# per phase (from --profile); the run's folder keeps log.txt (progress) and summary.json.
+# per phase (from --profile), and the share of the machine's CPU time the hypervisor gave to other
+# guests meanwhile (steal, from /proc/stat: on this shared host it has swung the same code's hour
+# by more than 10 %). The run's folder keeps log.txt (progress), summary.json and host_steal.txt
+# (a minute by minute record: time, cumulative steal and total ticks).
 #   BIN=path/to/drumroll bash bench/paper_full_run.sh        # another build (a copy is safest)
 #   OUT=dir CHECKPOINT_EVERY=0.1 bash bench/paper_full_run.sh  # keep a checkpoint every 0.1 s
 #   T_END=0.001 bash bench/paper_full_run.sh                  # a short check of the script
@@ -19,17 +22,28 @@ if [ -n "$(ls -A "$out" 2>/dev/null)" ] && [ ! -f "$out/log.txt" ]; then
 fi
 rm -rf "$out"
 mkdir -p "$out"
+# The CPU line of /proc/stat: steal ticks and all ticks (user to steal), cumulative.
+cpu_ticks() { awk '/^cpu /{print $9, $2 + $3 + $4 + $5 + $6 + $7 + $8 + $9}' /proc/stat; }
+(while :; do echo "$(date +%s) $(cpu_ticks)"; sleep 60; done) > "$out/host_steal.txt" &
+sampler=$!
+trap 'kill $sampler 2>/dev/null || true' EXIT
+ticks_start=$(cpu_ticks)
 start=$(date +%s)
 OMP_WAIT_POLICY=PASSIVE $bin run scenarios/ramp_release.toml --threads 2 --profile --out "$out" \
   --set particles.from="\"$bed\"" --set simulation.t_end=${T_END:-0.9} --set stop.end_run=false \
   --set output.checkpoint_every=${CHECKPOINT_EVERY:-0} > "$out/log.txt" 2>&1
 end=$(date +%s)
-/usr/bin/python3 - "$out/summary.json" $((end - start)) <<'PY'
+ticks_end=$(cpu_ticks)
+echo "$end $ticks_end" >> "$out/host_steal.txt"
+/usr/bin/python3 - "$out/summary.json" $((end - start)) $ticks_start $ticks_end <<'PY'
 import json, sys
 s = json.load(open(sys.argv[1]))
+steal0, total0, steal1, total1 = map(int, sys.argv[3:7])
 p, tp = s['profile_s'], s['this_process']
 print('%g s of the paper scene: %d steps of dt = %.3g s in %d s wall (%.1f min), %.3g particle-steps/s' %
       (s['t_end'], tp['steps'], s['dt'], int(sys.argv[2]), int(sys.argv[2]) / 60, tp['particle_steps_per_second']))
 print('  phases [s]: ' + ', '.join('%s %.0f' % (k, v) for k, v in sorted(p.items(), key=lambda kv: -kv[1]) if v > 0.5))
+print('  host steal: %.1f %% of the machine\'s CPU time during the run (/proc/stat)' %
+      (100.0 * (steal1 - steal0) / max(total1 - total0, 1)))
 PY
 tail -n 12 "$out/log.txt"

@@ -268,7 +268,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
   out->close();
   summary.write(result.out_dir + "/summary.json", result,
                 {loop_time, total_before + omp_get_wtime() - wall_start, loop_time - loop_before,
-                 world.steps() - steps_at_start},
+                 world.steps() - steps_at_start, progress.steal_since_start()},
                 sampler.worst_error());
   progress.finish();
   summary.print(info, result);

@@ -60,7 +60,8 @@ void SummaryBuilder::write(const std::string& path, const RunResult& r, const Ru
   j["particle_steps_per_second"] = particle_steps_per_second(world_.steps(), timing.loop_seconds);
   j["this_process"] = {{"steps", timing.process_steps},
                        {"wall_time_s", timing.process_loop_seconds},
-                       {"particle_steps_per_second", particle_steps_per_second(timing.process_steps, timing.process_loop_seconds)}};
+                       {"particle_steps_per_second", particle_steps_per_second(timing.process_steps, timing.process_loop_seconds)},
+                       {"host_steal_share", timing.process_host_steal ? json(*timing.process_host_steal) : json(nullptr)}};
   j["contact_failures"] = world_.contact_failures();
   j["neighbor_rebuilds"] = world_.profile().rebuilds;
   const double initial = world_.initial_energy();

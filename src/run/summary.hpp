@@ -1,6 +1,7 @@
 #pragma once
 // summary.json: what a run did and what it found, for people and for sweeps.
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,8 @@ struct RunTiming {
   // This process alone: a resumed run's totals above include the processes before it.
   double process_loop_seconds = 0;
   std::int64_t process_steps = 0;
+  // The host's steal over this process's time loop (host_steal.hpp); unknown off Linux.
+  std::optional<double> process_host_steal;
 };
 
 class SummaryBuilder {

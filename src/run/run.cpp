@@ -260,6 +260,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
     log << "drumroll: " << result.message << "\n";
   }
   const double loop_time = loop_before + omp_get_wtime() - loop_start;
+  const std::optional<double> loop_steal = progress.steal_since_start();
   {
     dem::ScopedTimer t(world.profile().output);
     out->write_final(world.time(), world.particles(), sampler.fields(world.particles()));
@@ -268,7 +269,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
   out->close();
   summary.write(result.out_dir + "/summary.json", result,
                 {loop_time, total_before + omp_get_wtime() - wall_start, loop_time - loop_before,
-                 world.steps() - steps_at_start, progress.steal_since_start()},
+                 world.steps() - steps_at_start, loop_steal},
                 sampler.worst_error());
   progress.finish();
   summary.print(info, result);

@@ -17,6 +17,7 @@
 
 #include "io/hdf5_file.hpp"
 #include "restart/checkpoint_file.hpp"
+#include "run/host_steal.hpp"
 #include "run/run.hpp"
 #include "scenario/scenario.hpp"
 
@@ -128,6 +129,10 @@ TEST_CASE("a run checkpointed at mid-time and resumed ends bit for bit as the un
   const nlohmann::json s = summary(parts);
   CHECK(s["this_process"]["steps"].get<std::int64_t>() == s["steps"].get<std::int64_t>() - steps_first);
   CHECK(s["this_process"]["wall_time_s"].get<double>() < s["wall_time_s"].get<double>());
+  // The host's steal over the process's loop: a share where /proc/stat exists, null elsewhere.
+  const nlohmann::json& steal = s["this_process"]["host_steal_share"];
+  if (read_cpu_ticks()) CHECK((steal.is_number() && steal.get<double>() >= 0 && steal.get<double>() <= 1));
+  else CHECK(steal.is_null());
   require_same_run(whole, parts);
   // Resumed once more from the checkpoint at its stop, the run stays stopped and unchanged.
   const auto before = datasets(parts);

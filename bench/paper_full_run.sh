@@ -23,7 +23,8 @@ fi
 rm -rf "$out"
 mkdir -p "$out"
 # The CPU line of /proc/stat: steal ticks and all ticks (user to steal), cumulative.
-cpu_ticks() { awk '/^cpu /{print $9, $2 + $3 + $4 + $5 + $6 + $7 + $8 + $9}' /proc/stat; }
+# "0 0" where there is no /proc/stat: the share is then reported as unknown.
+cpu_ticks() { awk '/^cpu /{print $9, $2 + $3 + $4 + $5 + $6 + $7 + $8 + $9}' /proc/stat 2>/dev/null || echo "0 0"; }
 (while :; do echo "$(date +%s) $(cpu_ticks)"; sleep 60; done) > "$out/host_steal.txt" &
 sampler=$!
 trap 'kill $sampler 2>/dev/null || true' EXIT
@@ -43,7 +44,10 @@ p, tp = s['profile_s'], s['this_process']
 print('%g s of the paper scene: %d steps of dt = %.3g s in %d s wall (%.1f min), %.3g particle-steps/s' %
       (s['t_end'], tp['steps'], s['dt'], int(sys.argv[2]), int(sys.argv[2]) / 60, tp['particle_steps_per_second']))
 print('  phases [s]: ' + ', '.join('%s %.0f' % (k, v) for k, v in sorted(p.items(), key=lambda kv: -kv[1]) if v > 0.5))
-print('  host steal: %.1f %% of the machine\'s CPU time during the run (/proc/stat)' %
-      (100.0 * (steal1 - steal0) / max(total1 - total0, 1)))
+if total1 > total0:
+    print('  host steal: %.1f %% of the machine\'s CPU time during the run (/proc/stat)' %
+          (100.0 * (steal1 - steal0) / (total1 - total0)))
+else:
+    print('  host steal: unknown (no /proc/stat)')
 PY
 tail -n 12 "$out/log.txt"

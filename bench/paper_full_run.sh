@@ -28,6 +28,9 @@ cpu_ticks() { awk '/^cpu /{print $9, $2 + $3 + $4 + $5 + $6 + $7 + $8 + $9}' /pr
 (while :; do echo "$(date +%s) $(cpu_ticks)"; sleep 60; done) > "$out/host_steal.txt" &
 sampler=$!
 trap 'kill $sampler 2>/dev/null || true' EXIT
+# The host's speed apart from our code (bench/host_gauge.cpp), before and after the run.
+gauge() { [ -x build/host_gauge ] && build/host_gauge | sed "s/^/  host $1: /" || true; }
+gauge_before=$(gauge before)
 ticks_start=$(cpu_ticks)
 start=$(date +%s)
 OMP_WAIT_POLICY=PASSIVE $bin run scenarios/ramp_release.toml --threads 2 --profile --out "$out" \
@@ -50,4 +53,6 @@ if total1 > total0:
 else:
     print('  host steal: unknown (no /proc/stat)')
 PY
+echo "$gauge_before"
+gauge after
 tail -n 12 "$out/log.txt"

@@ -59,10 +59,11 @@ int main() {
   for (double l : lanes) sum += l;
 
   // A pointer chase through 8 MB in random order: a quarter of this model's L3 (32 MB), so on an
-  // unshared cache the links hit it (an L3 hit is ~50 cycles on Zen 4, ~15 ns). On 2026-12-20 at 06:30, while the paper
-  // scene ran at 62-72 instead of ~105 steps/s, chases of 4, 8 and 16 MB took 148, 168 and
-  // 180 ns a link (1 MB, the L2: 10 ns), memory's latency: the L3 held little of ours, and the
-  // scene's per-step records (~16 MB) came from memory. (No reading from a fast spell yet.)
+  // unshared cache the links hit it (an L3 hit is ~50 cycles on Zen 4, ~15 ns). On 2026-12-20
+  // at 06:30, while the paper scene ran at 62-72 instead of ~105 steps/s, chases of 4, 8 and
+  // 16 MB took 148, 168 and 180 ns a link (1 MB, the L2: 10 ns), memory's latency: the L3 held
+  // little of ours, and the scene's per-step records (~16 MB) came from memory. (No reading
+  // from a fast spell yet.)
   constexpr std::size_t kSlots = std::size_t(1) << 20;  // 8-byte slots, 8 MB
   std::vector<std::size_t> next(kSlots);
   {

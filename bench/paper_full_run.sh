@@ -4,8 +4,8 @@
 # in validation/report/timeline_paper/, 0.9 s of simulated motion on 2 threads. About an hour:
 # stop every other run on the machine first. Prints the wall time, the throughput and the time
 # per phase (from --profile), and the share of the machine's CPU time the hypervisor gave to other
-# guests meanwhile (steal, from /proc/stat: on this shared host it has swung the same code's hour
-# by more than 10 %). The run's folder keeps log.txt (progress), summary.json and host_steal.txt
+# guests meanwhile (steal, from /proc/stat: on this shared host a 221-step check had 48 % of it
+# on 2026-12-20), and bench/host_gauge before and after. The run's folder keeps log.txt (progress), summary.json and host_steal.txt
 # (a minute by minute record: time, cumulative steal and total ticks).
 #   BIN=path/to/drumroll bash bench/paper_full_run.sh        # another build (a copy is safest)
 #   OUT=dir CHECKPOINT_EVERY=0.1 bash bench/paper_full_run.sh  # keep a checkpoint every 0.1 s

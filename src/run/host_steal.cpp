@@ -31,8 +31,9 @@ std::optional<CpuTicks> read_cpu_ticks() {
   return parse_cpu_ticks(first);
 }
 
-std::optional<double> steal_share(const CpuTicks& before, const CpuTicks& after) {
-  const std::int64_t total = after.total - before.total, steal = after.steal - before.steal;
+std::optional<double> steal_share(const std::optional<CpuTicks>& before, const std::optional<CpuTicks>& after) {
+  if (!before || !after) return std::nullopt;
+  const std::int64_t total = after->total - before->total, steal = after->steal - before->steal;
   if (total <= 0 || steal < 0) return std::nullopt;
   return static_cast<double>(steal) / static_cast<double>(total);
 }

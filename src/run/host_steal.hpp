@@ -20,7 +20,8 @@ struct CpuTicks {
 std::optional<CpuTicks> parse_cpu_ticks(std::string_view proc_stat);
 // /proc/stat now; nothing where it cannot be read.
 std::optional<CpuTicks> read_cpu_ticks();
-// The stolen share of the ticks between two readings, in [0, 1]; nothing if no tick passed.
-std::optional<double> steal_share(const CpuTicks& before, const CpuTicks& after);
+// The stolen share of the ticks between two readings, in [0, 1]; nothing if either reading is
+// missing or no tick passed.
+std::optional<double> steal_share(const std::optional<CpuTicks>& before, const std::optional<CpuTicks>& after);
 
 }  // namespace drumroll

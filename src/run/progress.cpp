@@ -19,8 +19,7 @@ void Progress::update(double t, double t_end, std::int64_t steps, std::size_t pa
   const double eta = t > t_start_ ? elapsed * (t_end - t) / (t - t_start_) : 0.0;
   const int e = static_cast<int>(eta);
   const std::optional<CpuTicks> ticks = read_cpu_ticks();
-  std::optional<double> steal;
-  if (ticks && last_ticks_) steal = steal_share(*last_ticks_, *ticks);
+  const std::optional<double> steal = steal_share(last_ticks_, ticks);
   char steal_text[32] = "";
   if (steal) std::snprintf(steal_text, sizeof steal_text, "  host steal %.0f %%", 100.0 * *steal);
   std::fprintf(stderr, "  t = %.4f / %.4f s  %5.1f %%  %.3g steps/s  %.3g particle-steps/s  ETA %02d:%02d:%02d%s\n", t,
@@ -31,10 +30,6 @@ void Progress::update(double t, double t_end, std::int64_t steps, std::size_t pa
   last_steps_ = steps;
 }
 
-std::optional<double> Progress::steal_since_start() const {
-  const std::optional<CpuTicks> now = read_cpu_ticks();
-  if (!now || !start_ticks_) return std::nullopt;
-  return steal_share(*start_ticks_, *now);
-}
+std::optional<double> Progress::steal_since_start() const { return steal_share(start_ticks_, read_cpu_ticks()); }
 
 }  // namespace drumroll

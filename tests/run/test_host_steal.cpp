@@ -25,6 +25,7 @@ TEST_CASE("steal share: stolen ticks over all ticks between two readings", "[run
   REQUIRE(steal_share(a, b));
   CHECK(*steal_share(a, b) == Approx(0.3).epsilon(1e-12));
   CHECK_FALSE(steal_share(a, a));  // no tick passed
+  CHECK_FALSE(steal_share(std::nullopt, b));  // a reading missing (no /proc/stat)
 }
 
 TEST_CASE("cpu ticks: this machine's /proc/stat, where there is one, counts forward", "[run]") {

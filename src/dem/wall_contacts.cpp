@@ -1,6 +1,10 @@
-// Particle-wall contacts: candidate lists (rebuilt with the neighbour list) and the per-particle
-// force pass. Wall loads are summed per fixed chunk of particles, then over chunks in order, so
-// they are independent of the thread count.
+// Particle-wall contacts: candidate lists (rebuilt with the neighbour list) and one grain's wall
+// contacts. The contact pass (pair_contacts.cpp) evaluates these for each range of grains right
+// after the range's pairs, and sums the walls' loads per range in a fixed order, so they are
+// independent of the thread count. As a pass of its own over the grains near a wall, it waited
+// on their data: in the paper scene's packed bed about 8 000 of 50 000 grains touch the cylinder
+// side, scattered through the grain order, and their records had left the cache since the pair
+// pass (perf at t = 0.9 s: half the samples of this function on its first loads).
 #include <omp.h>
 
 #include <algorithm>
@@ -16,7 +20,6 @@
 namespace drumroll::dem {
 
 namespace {
-constexpr std::size_t kChunk = 512;
 
 // Features of wall w that a grain of bounding radius r at x may touch within `cutoff` of its
 // surface.
@@ -115,9 +118,8 @@ void World::wall_contacts_of(std::size_t i, double dt_history, Vec3& f, Vec3& to
   const double m = pr.mass[i];
   const std::int32_t end = wall_list_.start[i + 1];
 
-  // With super-quadrics the pair pass has copied the grain's motion into two cache lines
-  // (motion_), which this pass, visiting only the grains near a wall, reads instead of five
-  // arrays.
+  // With super-quadrics the contact pass has copied the grain's motion into two cache lines
+  // (motion_), read here instead of five arrays.
   const GrainMotion motion = motion_.empty() ? motion_from_arrays(i) : motion_[i];
   const Vec3& x = motion.x;
   auto apply = [&](const Wall& w, std::size_t widx, const ContactGeometry& g, ContactHistory& h) {
@@ -144,7 +146,7 @@ void World::wall_contacts_of(std::size_t i, double dt_history, Vec3& f, Vec3& to
 
   const bool sq = pr.shape[i] != ShapeKind::Sphere;
   static const SqBody kNoBody;
-  const SqBody& body = sq ? sq_bodies_[i] : kNoBody;  // prepared by the pair pass of this step
+  const SqBody& body = sq ? sq_bodies_[i] : kNoBody;  // prepared by the contact pass of this step
   auto sq_touching = [&](SqResult res) {
     if (res == SqResult::Failed) ++sq_failures_;
     return res == SqResult::Touching;
@@ -206,40 +208,6 @@ void World::wall_contacts_of(std::size_t i, double dt_history, Vec3& f, Vec3& to
     if (touching) apply(w, widx, g, h);
     else if (h.overlap > 0 || h.xi.squaredNorm() > 0) release(h);
     ++k;
-  }
-}
-
-void World::compute_wall_contacts(double dt_history) {
-  ParticleState& s = particles_.state;
-  const std::size_t n = particles_.size();
-  const std::size_t nw = walls_.size();
-  const std::size_t chunks = (n + kChunk - 1) / kChunk;
-  std::vector<Vec3> chunk_force(chunks * nw, Vec3::Zero()), chunk_torque(chunks * nw, Vec3::Zero());
-
-#pragma omp parallel
-  {
-    std::vector<Vec3> wf(nw), wt(nw);
-    // A chunk costs what its grains near a wall cost, which varies from chunk to chunk: chunks
-    // go to whichever thread is free (in the paper scene's packed bed the wall phase took about
-    // 6 % less, against the integration as a gauge of the host's speed). Each chunk's sums go to
-    // its own slot, so which thread takes it changes no result.
-#pragma omp for schedule(dynamic, 1)
-    for (std::size_t c = 0; c < chunks; ++c) {
-      std::fill(wf.begin(), wf.end(), Vec3::Zero());
-      std::fill(wt.begin(), wt.end(), Vec3::Zero());
-      const std::size_t end = std::min(n, (c + 1) * kChunk);
-      for (std::size_t i = c * kChunk; i < end; ++i) {
-        if (wall_list_.start[i] == wall_list_.start[i + 1]) continue;
-        wall_contacts_of(i, dt_history, s.f[i], s.torque[i], wf, wt);
-      }
-      for (std::size_t w = 0; w < nw; ++w) chunk_force[c * nw + w] = wf[w], chunk_torque[c * nw + w] = wt[w];
-    }
-  }
-  for (std::size_t w = 0; w < nw; ++w) {
-    Vec3 F = Vec3::Zero(), T = Vec3::Zero();
-    for (std::size_t c = 0; c < chunks; ++c) F += chunk_force[c * nw + w], T += chunk_torque[c * nw + w];
-    walls_[w].force = F;
-    walls_[w].torque = T;
   }
 }
 

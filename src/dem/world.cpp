@@ -98,13 +98,13 @@ void World::step() {
   ++steps_;
 }
 
+// The wall contacts are evaluated inside the contact pass, range by range: their phase in the
+// profile is their threads' time over the threads, the pair phase the rest of the pass.
 void World::compute_forces(double dt_history) {
-  {
-    ScopedTimer t(profile_.pair_contacts);
-    compute_pair_contacts(dt_history);
-  }
-  ScopedTimer t(profile_.wall_contacts);
-  compute_wall_contacts(dt_history);
+  const double start = omp_get_wtime();
+  const double wall_share = compute_contacts(dt_history);
+  profile_.wall_contacts += wall_share;
+  profile_.pair_contacts += omp_get_wtime() - start - wall_share;
 }
 
 void World::advance_walls() {

@@ -102,8 +102,9 @@ class World {
   void rebuild_contacts();
   void sort_particles_spatially(std::vector<std::int32_t>& old_of_new);
   void build_wall_candidates(const std::vector<std::int32_t>& old_of_new);
-  void compute_pair_contacts(double dt_history);
-  void compute_wall_contacts(double dt_history);
+  // Particle-particle and particle-wall contacts (pair_contacts.cpp); returns the wall contacts'
+  // share of the time (their thread time over the threads), for the profile.
+  double compute_contacts(double dt_history);
   void wall_contacts_of(std::size_t i, double dt_history, Vec3& f, Vec3& torque,
                         std::vector<Vec3>& wall_force, std::vector<Vec3>& wall_torque);
   void compute_forces(double dt_history);
@@ -128,12 +129,12 @@ class World {
   NeighborList previous_nlist_;
   std::vector<ContactHistory> previous_history_;
   std::vector<SuperquadricWarmStart> previous_warm_;
-  // Per grain when there are super-quadrics, refreshed at the start of each pair pass (which
-  // compute_forces runs before the wall pass, which uses them too): the grain prepared for
-  // contact tests (rotation matrix, reciprocals; each grain is in about a dozen pairs).
+  // Per grain when there are super-quadrics, refreshed at the start of each contact pass (the
+  // wall contacts use them too): the grain prepared for contact tests (rotation matrix,
+  // reciprocals; each grain is in about a dozen pairs).
   std::vector<SqBody> sq_bodies_;
   // Per grain, refreshed with sq_bodies_: its motion in two cache lines (pair_lanes.hpp), read
-  // by the pair pass and the wall pass.
+  // by the pair and wall contacts.
   std::vector<GrainMotion> motion_;
   GrainMotion motion_from_arrays(std::size_t i) const {
     const ParticleState& s = particles_.state;
@@ -143,6 +144,8 @@ class World {
   // steps), and scratch for their running sums: what the threads' shares are balanced on.
   std::vector<double> run_seconds_[2], run_cost_prefix_[2];
   RunBlocks run_blocks_[2];
+  // Per run and phase, then per wall: the loads its grains put on the walls (scratch).
+  std::vector<Vec3> wall_slot_force_, wall_slot_torque_;
   bool has_superquadrics_ = false;
   std::atomic<std::int64_t> sq_failures_{0};
 

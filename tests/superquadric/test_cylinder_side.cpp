@@ -2,7 +2,7 @@
 // from the axis, found by iterating the support point along the radial direction. Checked: the
 // point is a fixed point of that iteration (on the surface, its surface normal radial, no sampled
 // surface point farther out), and a start from
-// last step's direction (the warm start the wall pass keeps) or from any nearby direction ends
+// last step's direction (the warm start the wall contacts keep) or from any nearby direction ends
 // at the same contact as the cold start from the centre's radial direction.
 #include <catch2/catch.hpp>
 #include <cmath>

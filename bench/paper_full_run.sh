@@ -25,8 +25,12 @@ mkdir -p "$out"
 # The host's speed apart from our code (bench/host_gauge.cpp), before and after the run.
 gauge() { [ -x build/host_gauge ] && build/host_gauge | sed "s/^/  host $1: /" || true; }
 gauge_before=$(gauge before)
+# OpenMP's own waiting (a thread spins a while at a barrier, then sleeps). Forcing
+# OMP_WAIT_POLICY=PASSIVE, as these runs did until 2026-12-20, made the paper scene's loop
+# 11-14 % slower (a sleeping thread is slow to wake on this VM, it seems); export it only when
+# another job must share the cores, where spinning threads collapse (validation/README.md).
 start=$(date +%s)
-OMP_WAIT_POLICY=PASSIVE $bin run scenarios/ramp_release.toml --threads 2 --profile --out "$out" \
+$bin run scenarios/ramp_release.toml --threads 2 --profile --out "$out" \
   --set particles.from="\"$bed\"" --set simulation.t_end=${T_END:-0.9} --set stop.end_run=false \
   --set output.checkpoint_every=${CHECKPOINT_EVERY:-0} > "$out/log.txt" 2>&1
 end=$(date +%s)
@@ -41,6 +45,7 @@ steal = tp.get('host_steal_share')
 print('  host steal: ' + ('%.1f %% of the machine\'s CPU time during the loop' % (100 * steal) if steal is not None
                           else 'unknown (no /proc/stat, or a build from before it was reported)'))
 PY
+echo "  OMP_WAIT_POLICY: ${OMP_WAIT_POLICY:-unset, the OpenMP default}"
 echo "$gauge_before"
 gauge after
 tail -n 12 "$out/log.txt"

@@ -18,8 +18,12 @@ mkdir -p $out
 dt=$($bin run scenarios/ramp_release.toml --out $out/probe --set simulation.t_end=1e-12 --quiet \
        --set particles.from="\"$bed\"" >/dev/null && /usr/bin/python3 -c "import json; print(json.load(open('$out/probe/summary.json'))['dt'])")
 t_end=$(python3 -c "print($steps * $dt)")
+# OpenMP's own waiting (a thread spins a while at a barrier, then sleeps). Forcing
+# OMP_WAIT_POLICY=PASSIVE, as the benchmark runs did until 2026-12-20, made the paper scene's loop
+# 11-14 % slower (a sleeping thread is slow to wake on this VM, it seems); export it only when
+# another job must share the cores, where spinning threads collapse (validation/README.md).
 for threads in ${THREADS:-1 2}; do
-  OMP_WAIT_POLICY=PASSIVE $bin run scenarios/ramp_release.toml --threads $threads --quiet --out $out/threads_$threads \
+  $bin run scenarios/ramp_release.toml --threads $threads --quiet --out $out/threads_$threads \
     --set particles.from="\"$bed\"" --set simulation.t_end=$t_end --set stop.end_run=false >/dev/null
   /usr/bin/python3 - $out/threads_$threads/summary.json $threads <<'PY'
 import json, sys

@@ -1,10 +1,14 @@
 // Walls: meshes behave like the analytic surface they tessellate (no double counting on shared
 // edges and vertices, springs carried across triangles), moving walls drag grains with their
-// surface velocity, and each wall reports the loads its contacts put on it.
+// surface velocity, and each wall reports the loads its contacts put on it, summed over the
+// contact pass's ranges.
 #include <catch2/catch.hpp>
+
+#include <algorithm>
 #include <cmath>
 
 #include "dem/world.hpp"
+#include "scenario/random.hpp"
 
 using namespace drumroll;
 using namespace drumroll::dem;
@@ -131,4 +135,62 @@ TEST_CASE("walls report the force and torque their contacts put on them", "[dem]
   CHECK(f.force.y() == Approx(-m * g).epsilon(1e-3));
   const Vec3 expected = Vec3(0.003, 0, 0.001).cross(Vec3(0, -m * g, 0));
   CHECK((f.torque - expected).norm() < 2e-3 * expected.norm());
+}
+
+// The contact pass evaluates the wall contacts range by range of the grain order and sums each
+// range's loads on the walls in its own slot (pair_contacts.cpp). Whatever a wall pushes on the
+// grains must come back on the wall, over every slot: pair forces cancel, so with no gravity the
+// grains' summed force is the walls' negated, and the grains' moment about the origin is the
+// walls' negated (each wall's torque is about its torque_reference). Spheres and super-quadrics,
+// in a capped cylinder, with a bed long enough to span many slabs.
+TEST_CASE("the walls receive the opposite of every load their contacts put on the grains", "[dem]") {
+  for (const bool superquadrics : {false, true}) {
+    Random rng(5);
+    Particles p;
+    const double R = 6e-3, L = 40e-3;
+    for (int i = 0; i < 3000; ++i) {
+      const double angle = rng.uniform(0, 2 * kPi), rho = R * std::sqrt(rng.uniform(0, 1)) * 0.85;
+      const Vec3 x(rho * std::cos(angle), rho * std::sin(angle), rng.uniform(-0.48, 0.48) * L);
+      const Vec3 v = Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)) * 0.5;
+      if (superquadrics && i % 2 == 0) {
+        SuperquadricSpec s;
+        s.half_axes = Vec3(0.6e-3, 0.5e-3, 0.45e-3), s.blockiness = 3, s.density = 1600;
+        s.position = x, s.velocity = v;
+        s.orientation = Quat(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)).normalized();
+        p.add_superquadric(s);
+      } else {
+        SphereSpec s;
+        s.radius = 0.5e-3, s.density = 1600, s.position = x, s.velocity = v;
+        p.add_sphere(s);
+      }
+    }
+    WorldSettings ws;
+    ws.gravity = Vec3::Zero();
+    ws.dt = 1e-6;
+    Wall tube = make_cylinder_wall(Vec3::Zero(), Vec3::UnitZ(), R, L, true);
+    tube.torque_reference = Vec3(1e-3, -2e-3, 3e-3);  // not the origin: the test covers the shift
+    World w(std::move(p), {tube}, law(), law(), ws);
+    w.initialize();
+    REQUIRE(w.neighbors().slab_start.size() > 16);  // several runs of slabs, both phases
+    std::size_t touching = 0;
+    double worst_force = 0, worst_moment = 0;
+    for (int k = 0; k < 400; ++k) {
+      w.step();
+      touching += w.wall_contacts();
+      const auto& s = w.particles().state;
+      Vec3 force = Vec3::Zero(), moment = Vec3::Zero(), scale = Vec3::Zero();
+      for (std::size_t i = 0; i < w.particles().size(); ++i) {
+        force += s.f[i], moment += s.x[i].cross(s.f[i]) + s.torque[i];
+        scale += s.f[i].cwiseAbs();
+      }
+      const Wall& wall = w.walls()[0];
+      worst_force = std::max(worst_force, (force + wall.force).norm() / scale.norm());
+      worst_moment = std::max(worst_moment, (moment + wall.torque + wall.torque_reference.cross(wall.force)).norm() /
+                                                (scale.norm() * R));
+    }
+    INFO("super-quadrics: " << superquadrics);
+    REQUIRE(touching > 400 * 50);  // many grains on the wall at every step
+    CHECK(worst_force < 1e-12);
+    CHECK(worst_moment < 1e-12);
+  }
 }

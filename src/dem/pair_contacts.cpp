@@ -1,8 +1,8 @@
-// The contact pass: particle-particle contacts, then each range's particle-wall contacts.
-// Each entry (i, j > i) of the neighbour list is evaluated once and
-// its force, torques and losses are added to both grains directly. Runs of slabs that share no
-// grain go in parallel (see neighbor_list.hpp): no grain is written by two threads at once, and
-// every grain's contributions arrive in the same order whatever the thread count.
+// The contact pass: particle-particle contacts, then each range's particle-wall contacts. Each
+// entry (i, j > i) of the neighbour list is evaluated once and its force, torques and losses are
+// added to both grains directly. Runs of slabs that share no grain go in parallel (see
+// neighbor_list.hpp): no grain is written by two threads at once, and every grain's
+// contributions arrive in the same order whatever the thread count.
 //
 // A bed of spheres goes in two passes per slab range: first every candidate's distance, which
 // lists without a branch the pairs that touch or have just come apart (known from one activity

@@ -3,8 +3,9 @@
 // (2026-12-20), so a slow benchmark needs a gauge of the host beside it.
 //   core: a chain of dependent fused multiply-adds, one at a time on one thread. Each waits for
 //         the last, so the time per link is the FMA latency (4 cycles on Zen 4) over the clock.
-//         Here it came to 3.1-3.3 cycles at the clock /proc/cpuinfo states (the core boosts
-//         above it); many more would mean a core shared with another guest or held back.
+//         At the clock /proc/cpuinfo states it came to 2.8 cycles in a fast spell of the host
+//         and 3.3-4.8 in slow ones (2026-12-20): the core's actual clock, which moved by 1.7x
+//         within hours and decided the paper scene's speed (bench/README.md).
 //   memory: one thread summing a 256 MB array eight times.
 //   cache: a chain of dependent loads through 8 MB (below).
 // Prints the three, and the cycles per link at the stated clock. Built as build/host_gauge.
@@ -59,11 +60,9 @@ int main() {
   for (double l : lanes) sum += l;
 
   // A pointer chase through 8 MB in random order: a quarter of this model's L3 (32 MB), so on an
-  // unshared cache the links hit it (an L3 hit is ~50 cycles on Zen 4, ~15 ns). On 2026-12-20
-  // at 06:30, while the paper scene ran at 62-72 instead of ~105 steps/s, chases of 4, 8 and
-  // 16 MB took 148, 168 and 180 ns a link (1 MB, the L2: 10 ns), memory's latency: the L3 held
-  // little of ours, and the scene's per-step records (~16 MB) came from memory. (No reading
-  // from a fast spell yet.)
+  // unshared cache the links hit it (an L3 hit is ~50 cycles on Zen 4, ~15 ns). On 2026-12-20 it
+  // took 58-186 ns a link, memory's latency rather than the L3's, but it did not follow the
+  // scene's speed: 59 ns in a slow spell, 76 ns in a fast one.
   constexpr std::size_t kSlots = std::size_t(1) << 20;  // 8-byte slots, 8 MB
   std::vector<std::size_t> next(kSlots);
   {

@@ -342,13 +342,9 @@ double World::compute_contacts(double dt_history) {
   wall_slot_force_.assign(2 * runs * nw, Vec3::Zero());
   wall_slot_torque_.assign(2 * runs * nw, Vec3::Zero());
   auto walls_of_range = [&](std::int64_t first, std::int64_t end, Vec3* force, Vec3* torque) {
-    static thread_local std::vector<Vec3> wall_force, wall_torque;
-    wall_force.assign(nw, Vec3::Zero()), wall_torque.assign(nw, Vec3::Zero());
     for (std::int64_t i = first; i < end; ++i)
       if (wall_list_.start[i] != wall_list_.start[i + 1])
-        wall_contacts_of(i, dt_history, s.f[i], s.torque[i], wall_force, wall_torque);
-    std::copy(wall_force.begin(), wall_force.end(), force);
-    std::copy(wall_torque.begin(), wall_torque.end(), torque);
+        wall_contacts_of(i, dt_history, s.f[i], s.torque[i], force, torque);
   };
   auto evaluate_run = [&](std::int64_t r, int phase, std::int64_t& failures, double& wall_seconds) {
     // The final run has no next run to write into: all of it goes in the first phase.
@@ -360,7 +356,8 @@ double World::compute_contacts(double dt_history) {
     if (only_spheres) sphere_range(first, end);
     else mixed_range(first, end, failures);
     const double walls_start = omp_get_wtime();
-    walls_of_range(first, end, &wall_slot_force_[(phase * runs + r) * nw], &wall_slot_torque_[(phase * runs + r) * nw]);
+    const std::size_t slot = static_cast<std::size_t>(phase * runs + r) * nw;  // data(): valid with no walls
+    walls_of_range(first, end, wall_slot_force_.data() + slot, wall_slot_torque_.data() + slot);
     wall_seconds += omp_get_wtime() - walls_start;
   };
   // Each thread owns one block of consecutive runs per phase rather than taking runs as it

@@ -109,8 +109,8 @@ void World::build_wall_candidates(const std::vector<std::int32_t>& old_of_new) {
   }
 }
 
-void World::wall_contacts_of(std::size_t i, double dt_history, Vec3& f, Vec3& torque,
-                             std::vector<Vec3>& wall_force, std::vector<Vec3>& wall_torque) {
+void World::wall_contacts_of(std::size_t i, double dt_history, Vec3& f, Vec3& torque, Vec3* wall_force,
+                             Vec3* wall_torque) {
   const ParticleState& s = particles_.state;
   const ParticleProperties& pr = particles_.props;
   auto& diss = particles_.energy.dissipated;

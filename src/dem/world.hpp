@@ -105,8 +105,10 @@ class World {
   // Particle-particle and particle-wall contacts (pair_contacts.cpp); returns the wall contacts'
   // share of the time (their thread time over the threads), for the profile.
   double compute_contacts(double dt_history);
-  void wall_contacts_of(std::size_t i, double dt_history, Vec3& f, Vec3& torque,
-                        std::vector<Vec3>& wall_force, std::vector<Vec3>& wall_torque);
+  // Grain i's wall contacts, added to its f and torque and, per wall, to the loads at
+  // wall_force and wall_torque (one entry per wall).
+  void wall_contacts_of(std::size_t i, double dt_history, Vec3& f, Vec3& torque, Vec3* wall_force,
+                        Vec3* wall_torque);
   void compute_forces(double dt_history);
   void mark_active_pairs();  // pair_active_ from pair_history_, after a restore (a rebuild sets it as it carries histories over)
 

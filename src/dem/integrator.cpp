@@ -132,25 +132,91 @@ double kick_drift_spheres(ParticleState& st, const SphereBlock& b, std::size_t f
 // A sphere's orientation never feeds back into its dynamics; it is tracked for output only, so
 // the cheaper first-order update q += h (0, omega) q, renormalised, is enough (omega: the
 // angular velocity after the opening kick). q: the coefficients (x, y, z, w), omega: three.
-inline void turn_sphere(double* __restrict q, const double* __restrict omega, double h) {
+// Writes the unnormalised q1 and returns |q1|^2 - 1, a tiny e ~ |h omega|^2.
+inline double first_order_turn(const double* __restrict q, const double* __restrict omega, double h,
+                               double* __restrict q1) {
   const double wx = h * omega[0], wy = h * omega[1], wz = h * omega[2];
   const double x = q[0], y = q[1], z = q[2], w = q[3];
-  const double x1 = x + (w * wx + wy * z - wz * y), y1 = y + (w * wy + wz * x - wx * z);
-  const double z1 = z + (w * wz + wx * y - wy * x), w1 = w - (wx * x + wy * y + wz * z);
-  // |q1|^2 = 1 + e with e ~ |h omega|^2, tiny: 1/sqrt(1 + e) by its series, exact to round-off
-  // below 1e-5 and far cheaper than a square root and a division.
-  const double e = (x1 * x1 + y1 * y1 + z1 * z1 + w1 * w1) - 1.0;
-  const double scale = std::abs(e) < 1e-5 ? 1.0 - e * (0.5 - 0.375 * e) : 1.0 / std::sqrt(1.0 + e);
-  q[0] = scale * x1, q[1] = scale * y1, q[2] = scale * z1, q[3] = scale * w1;
+  q1[0] = x + (w * wx + wy * z - wz * y), q1[1] = y + (w * wy + wz * x - wx * z);
+  q1[2] = z + (w * wz + wx * y - wy * x), q1[3] = w - (wx * x + wy * y + wz * z);
+  return (q1[0] * q1[0] + q1[1] * q1[1] + q1[2] * q1[2] + q1[3] * q1[3]) - 1.0;
+}
+constexpr double kSeriesLimit = 1e-5;
+// 1/sqrt(1 + e) by its series, exact to round-off for |e| below kSeriesLimit and far cheaper than
+// a square root and a division.
+inline double series_scale(double e) { return 1.0 - e * (0.5 - 0.375 * e); }
+
+inline void turn_sphere(double* __restrict q, const double* __restrict omega, double h) {
+  double q1[4];
+  const double e = first_order_turn(q, omega, h, q1);
+  const double scale = std::abs(e) < kSeriesLimit ? series_scale(e) : 1.0 / std::sqrt(1.0 + e);
+  for (int c = 0; c < 4; ++c) q[c] = scale * q1[c];
 }
 
-// turn_sphere for the block of four spheres from `first`, in lanes.
+// turn_sphere for the block of four spheres from `first`. The series is the rule (|e| ~ 1e-12
+// in the drum): only a block with a larger e pays for square roots and divisions, which the
+// compiler otherwise evaluates for every lane (perf, drum: 15 % of the samples in kick_drift
+// together with the block setup below).
 void turn_spheres(ParticleState& st, std::size_t first, double h) {
   static_assert(sizeof(Quat) == 4 * sizeof(double) && sizeof(Vec3) == 3 * sizeof(double));
   double* __restrict q = st.q[first].coeffs().data();
   const double* __restrict omega = st.omega[first].data();
-#pragma omp simd
-  for (int k = 0; k < 4; ++k) turn_sphere(q + 4 * k, omega + 3 * k, h);
+  double q1[16], e[4];
+  bool series = true;
+  for (int k = 0; k < 4; ++k) {
+    e[k] = first_order_turn(q + 4 * k, omega + 3 * k, h, q1 + 4 * k);
+    series = series && std::abs(e[k]) < kSeriesLimit;
+  }
+  if (!series) {
+    for (int k = 0; k < 4; ++k) turn_sphere(q + 4 * k, omega + 3 * k, h);
+    return;
+  }
+  for (int k = 0; k < 4; ++k) {
+    const double scale = series_scale(e[k]);
+    for (int c = 0; c < 4; ++c) q[4 * k + c] = scale * q1[4 * k + c];
+  }
+}
+
+// True when blocks [b0, b1) are four whole spheres each.
+bool sphere_blocks(const Particles& p, std::size_t b0, std::size_t b1) {
+  for (std::size_t block = b0; block < b1; ++block)
+    if (anisotropic_members(p, block) != 0 || 4 * block + 4 > p.size()) return false;
+  return true;
+}
+
+// kick_drift of blocks [b0, b1) holding a grain with a full inertia tensor or fewer than four
+// grains: spheres one by one, the blocks with full tensors turned side by side. Kept out of line
+// so that the sphere blocks' loop does not set up its two AnisotropicBlocks (1 kB of stores) at
+// every pair. Returns the largest squared speed.
+[[gnu::noinline]] double kick_drift_mixed(Particles& p, std::size_t b0, std::size_t b1, double h, double dt) {
+  ParticleState& s = p.state;
+  const ParticleProperties& pr = p.props;
+  AnisotropicBlock turning[2];
+  int count = 0;
+  double vmax2 = 0;
+  for (std::size_t block = b0; block < b1; ++block) {
+    const std::size_t first = 4 * block, end = std::min(first + 4, p.size());
+    const int members = anisotropic_members(p, block);
+    if (members == 0 && end == first + 4) {
+      vmax2 = std::max(vmax2, kick_drift_spheres(s, SphereBlock(pr, first, h), first, dt));
+      turn_spheres(s, first, h);
+      continue;
+    }
+    for (std::size_t i = first; i < end; ++i) {
+      s.v[i] += h * pr.inv_mass[i] * s.f[i];
+      s.x[i] += dt * s.v[i];
+      s.v_end[i] = s.v[i] + h * pr.inv_mass[i] * s.f[i];
+      vmax2 = std::max(vmax2, s.v[i].squaredNorm());
+      if (!isotropic(pr, i)) continue;
+      s.omega[i] += h * pr.inv_inertia[i].x() * s.torque[i];
+      turn_sphere(s.q[i].coeffs().data(), s.omega[i].data(), h);
+      s.omega_end[i] = s.omega[i] + h * pr.inv_inertia[i].x() * s.torque[i];
+    }
+    if (members != 0) turning[count++] = AnisotropicBlock(p, block, members);
+  }
+  if (count == 2) kick_and_turn<2>(s, turning, h, dt);
+  else if (count == 1) kick_and_turn<1>(s, turning, h, dt);
+  return vmax2;
 }
 
 }  // namespace
@@ -176,30 +242,15 @@ double kick_drift(Particles& p, double dt) {
   const std::size_t pairs = (blocks + 1) / 2;
 #pragma omp parallel for schedule(static) reduction(max : vmax2)
   for (std::size_t pair = 0; pair < pairs; ++pair) {
-    AnisotropicBlock turning[2];
-    int count = 0;
-    for (std::size_t block = 2 * pair; block < std::min(blocks, 2 * pair + 2); ++block) {
-      const std::size_t first = 4 * block, end = std::min(first + 4, p.size());
-      const int members = anisotropic_members(p, block);
-      if (members == 0 && end == first + 4) {
-        vmax2 = std::max(vmax2, kick_drift_spheres(s, SphereBlock(pr, first, h), first, dt));
-        turn_spheres(s, first, h);
-        continue;
-      }
-      for (std::size_t i = first; i < end; ++i) {
-        s.v[i] += h * pr.inv_mass[i] * s.f[i];
-        s.x[i] += dt * s.v[i];
-        s.v_end[i] = s.v[i] + h * pr.inv_mass[i] * s.f[i];
-        vmax2 = std::max(vmax2, s.v[i].squaredNorm());
-        if (!isotropic(pr, i)) continue;
-        s.omega[i] += h * pr.inv_inertia[i].x() * s.torque[i];
-        turn_sphere(s.q[i].coeffs().data(), s.omega[i].data(), h);
-        s.omega_end[i] = s.omega[i] + h * pr.inv_inertia[i].x() * s.torque[i];
-      }
-      if (members != 0) turning[count++] = AnisotropicBlock(p, block, members);
+    const std::size_t b0 = 2 * pair, b1 = std::min(blocks, b0 + 2);
+    if (!sphere_blocks(p, b0, b1)) {
+      vmax2 = std::max(vmax2, kick_drift_mixed(p, b0, b1, h, dt));
+      continue;
     }
-    if (count == 2) kick_and_turn<2>(s, turning, h, dt);
-    else if (count == 1) kick_and_turn<1>(s, turning, h, dt);
+    for (std::size_t block = b0; block < b1; ++block) {
+      vmax2 = std::max(vmax2, kick_drift_spheres(s, SphereBlock(pr, 4 * block, h), 4 * block, dt));
+      turn_spheres(s, 4 * block, h);
+    }
   }
   return std::sqrt(vmax2);
 }

@@ -155,7 +155,7 @@ inline void turn_sphere(double* __restrict q, const double* __restrict omega, do
 
 // turn_sphere for the block of four spheres from `first`. The series is the rule (|e| below 1e-5
 // means |h omega| below 3e-3 rad): only a block with a larger e pays for square roots and
-// divisions, which the SIMD form evaluated for every lane (perf, analytic drum: 15 % of
+// divisions, which the SIMD form evaluated for every lane (perf, analytic drum: 17 % of
 // kick_drift's samples on that division and square root). Test: test_sphere_turn.cpp.
 void turn_spheres(ParticleState& st, std::size_t first, double h) {
   static_assert(sizeof(Quat) == 4 * sizeof(double) && sizeof(Vec3) == 3 * sizeof(double));

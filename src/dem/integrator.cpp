@@ -146,10 +146,12 @@ constexpr double kSeriesLimit = 1e-5;
 // a square root and a division.
 inline double series_scale(double e) { return 1.0 - e * (0.5 - 0.375 * e); }
 
+// 1/sqrt(1 + e): the series where it is exact, else the exact form.
+inline double renormalisation(double e) { return std::abs(e) < kSeriesLimit ? series_scale(e) : 1.0 / std::sqrt(1.0 + e); }
+
 inline void turn_sphere(double* __restrict q, const double* __restrict omega, double h) {
   double q1[4];
-  const double e = first_order_turn(q, omega, h, q1);
-  const double scale = std::abs(e) < kSeriesLimit ? series_scale(e) : 1.0 / std::sqrt(1.0 + e);
+  const double scale = renormalisation(first_order_turn(q, omega, h, q1));
   for (int c = 0; c < 4; ++c) q[c] = scale * q1[c];
 }
 
@@ -167,14 +169,22 @@ void turn_spheres(ParticleState& st, std::size_t first, double h) {
     e[k] = first_order_turn(q + 4 * k, omega + 3 * k, h, q1 + 4 * k);
     series = series && std::abs(e[k]) < kSeriesLimit;
   }
-  if (!series) {
-    for (int k = 0; k < 4; ++k) turn_sphere(q + 4 * k, omega + 3 * k, h);
-    return;
-  }
-  for (int k = 0; k < 4; ++k) {
-    const double scale = series_scale(e[k]);
+  auto store = [&](int k, double scale) {
     for (int c = 0; c < 4; ++c) q[4 * k + c] = scale * q1[4 * k + c];
-  }
+  };
+  if (series)
+    for (int k = 0; k < 4; ++k) store(k, series_scale(e[k]));
+  else
+    for (int k = 0; k < 4; ++k) store(k, renormalisation(e[k]));
+}
+
+// Opening kick, drift and turn of four whole spheres from `first`; returns the largest squared
+// speed.
+double kick_drift_sphere_block(ParticleState& s, const ParticleProperties& pr, std::size_t first, double h,
+                               double dt) {
+  const double vmax2 = kick_drift_spheres(s, SphereBlock(pr, first, h), first, dt);
+  turn_spheres(s, first, h);
+  return vmax2;
 }
 
 // True when blocks [b0, b1) are four whole spheres each.
@@ -198,8 +208,7 @@ bool sphere_blocks(const Particles& p, std::size_t b0, std::size_t b1) {
     const std::size_t first = 4 * block, end = std::min(first + 4, p.size());
     const int members = anisotropic_members(p, block);
     if (members == 0 && end == first + 4) {
-      vmax2 = std::max(vmax2, kick_drift_spheres(s, SphereBlock(pr, first, h), first, dt));
-      turn_spheres(s, first, h);
+      vmax2 = std::max(vmax2, kick_drift_sphere_block(s, pr, first, h, dt));
       continue;
     }
     for (std::size_t i = first; i < end; ++i) {
@@ -247,10 +256,8 @@ double kick_drift(Particles& p, double dt) {
       vmax2 = std::max(vmax2, kick_drift_mixed(p, b0, b1, h, dt));
       continue;
     }
-    for (std::size_t block = b0; block < b1; ++block) {
-      vmax2 = std::max(vmax2, kick_drift_spheres(s, SphereBlock(pr, 4 * block, h), 4 * block, dt));
-      turn_spheres(s, 4 * block, h);
-    }
+    for (std::size_t block = b0; block < b1; ++block)
+      vmax2 = std::max(vmax2, kick_drift_sphere_block(s, pr, 4 * block, h, dt));
   }
   return std::sqrt(vmax2);
 }

@@ -4,7 +4,10 @@
 #include <filesystem>
 #include <iostream>
 
+#include <omp.h>
+
 #include "restart/state_archive.hpp"
+#include "run/check.hpp"
 #include "run/run.hpp"
 #include "scenario/input_error.hpp"
 #include "scenario/scenario.hpp"
@@ -44,16 +47,20 @@ int main(int argc, char** argv) {
                   "continue the run in this folder from its checkpoint.h5 (same scenario and --set; "
                   "simulation.t_end and [output] may change)");
 
-  CLI::App* check = app.add_subcommand("check", "validate a scenario without running it");
+  CLI::App* check = app.add_subcommand(
+      "check", "assemble a scenario's scene without running it: every refusal `run` makes, and the run's cost");
   check->add_option("scenario", scenario, "scenario file (TOML)")->required();
   check->add_option("--set", sets, "override a scenario key (repeatable)");
+  check->add_option("--threads", threads, "OpenMP threads for the forecast (default: all cores)");
+  bool no_forecast = false;
+  check->add_flag("--no-forecast", no_forecast, "skip the timed burst of steps behind the wall-time forecast");
 
   CLI::App* sweep = app.add_subcommand("sweep", "run every case of a parameter sweep (also under mpirun)");
   std::string sweep_file;
-  int only_case = -1;
+  int only_case = 0;
   bool table_only = false, emit_slurm = false;
   sweep->add_option("sweep", sweep_file, "sweep file (TOML: [sweep] base, [set], [vary])")->required();
-  sweep->add_option("--case", only_case, "run only this case (a Slurm array task)");
+  CLI::Option* case_option = sweep->add_option("--case", only_case, "run only this case (a Slurm array task)");
   sweep->add_flag("--table", table_only, "run nothing; gather the table and plot from the case folders");
   sweep->add_flag("--emit-slurm", emit_slurm, "write a Slurm job-array script for the sweep and exit");
   sweep->add_option("--threads", threads, "OpenMP threads per case (default: cores divided among the cases)");
@@ -73,13 +80,16 @@ int main(int argc, char** argv) {
       drumroll::sweep::Ranks ranks(&argc, &argv);
       drumroll::sweep::SweepOptions opt;
       opt.exe = exe, opt.table_only = table_only, opt.threads_per_case = threads;
-      if (only_case >= 0) opt.only_case = only_case;
+      if (case_option->count() > 0) opt.only_case = only_case;
       return drumroll::sweep::run_sweep(spec, opt, ranks, std::cerr);
     }
     const drumroll::Scenario s = drumroll::load_scenario(scenario, parse_overrides(sets));
+    for (const std::string& w : s.warnings) std::cerr << "drumroll: warning: " << w << "\n";
+    if (threads > 0) omp_set_num_threads(threads);
     if (check->parsed()) {
-      std::cout << scenario << ": ok\n";
-      return 0;
+      drumroll::CheckOptions opt;
+      if (no_forecast) opt.burst_seconds = 0;
+      return drumroll::check_scenario(s, opt, std::cout);
     }
     drumroll::RunOptions opt;
     opt.out_dir = out_dir, opt.threads = threads, opt.profile = profile, opt.quiet = quiet;

@@ -12,9 +12,11 @@
 #include "coupling/motion_factory.hpp"
 #include "io/run_output.hpp"
 #include "restart/checkpoint_file.hpp"
+#include "run/output_schedule.hpp"
 #include "run/progress.hpp"
 #include "run/scene.hpp"
 #include "run/series_sampler.hpp"
+#include "run/settling.hpp"
 #include "run/summary.hpp"
 #include "scenario/input_error.hpp"
 
@@ -101,9 +103,10 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
   if (resume) resumed_grains = dem::restore_particles(resume->state);
   // Signals are caught from here on: settling a paper-sized bed takes half an hour.
   SignalGuard signals;
-  std::optional<Scene> built;
+  Scene scene = assemble_scene(s, pose, info, resumed_grains ? &*resumed_grains : nullptr);
+  resumed_grains.reset();
   try {
-    built = build_scene(s, pose, info, resumed_grains ? &*resumed_grains : nullptr, [] { return g_signal.load() != 0; });
+    settle_bed(s, scene, info, [] { return g_signal.load() != 0; });
   } catch (const SettlingInterrupted& e) {
     result.status = RunStatus::Interrupted;
     result.message = "interrupted by signal " + std::to_string(g_signal.load()) + " while settling the bed, at t = " +
@@ -112,10 +115,10 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
     log << "drumroll: " << result.message << "\n";
     return result;
   }
-  Scene& scene = *built;
-  resumed_grains.reset();
   dem::World& world = *scene.world;
   auto motion = coupling::make_container_motion(s, world, scene.container_wall, info);
+  const OutputSchedule schedule = output_schedule(s, world.dt());
+  for (const std::string& note : schedule.notes) info << "drumroll: note: " << note << "\n";
 
   const auto columns = series_columns(motion != nullptr);
   const std::map<std::string, std::string> attributes = {
@@ -124,7 +127,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
   auto out = resume ? std::make_unique<io::RunOutput>(result.out_dir, columns, attributes, resume->state, output_note)
                     : std::make_unique<io::RunOutput>(result.out_dir, columns, attributes);
   if (!output_note.empty()) log << "drumroll: warning: " << output_note << "\n";
-  SummaryBuilder summary(s, scene, world);
+  SummaryBuilder summary(s, scene, world, schedule);
   SeriesSampler sampler(s, scene, summary);
   std::unique_ptr<coupling::ContainerLog> container_log;
   if (motion) {
@@ -183,13 +186,8 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
   };
 
   const double dt = world.dt();
-  const std::int64_t total_steps = static_cast<std::int64_t>(std::llround(s.simulation.t_end / dt));
-  const auto every = [&](double seconds) {
-    return seconds > 0 ? std::max<std::int64_t>(1, std::llround(seconds / dt)) : std::int64_t{0};
-  };
-  const std::int64_t series_every = std::max<std::int64_t>(1, every(s.output.series_every));
-  const std::int64_t snapshot_every = every(s.output.snapshot_every);
-  const std::int64_t checkpoint_every = every(s.output.checkpoint_every);
+  const std::int64_t total_steps = schedule.total_steps, series_every = schedule.series_every;
+  const std::int64_t snapshot_every = schedule.snapshot_every, checkpoint_every = schedule.checkpoint_every;
   auto sample = [&]() {
     dem::ScopedTimer t(world.profile().ledger);
     return sampler.sample(world, motion.get(), *out);

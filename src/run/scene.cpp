@@ -1,7 +1,5 @@
 #include "run/scene.hpp"
 
-#include <omp.h>
-
 #include <cmath>
 #include <ostream>
 #include <sstream>
@@ -9,6 +7,7 @@
 #include "dem/superquadric_contact.hpp"
 #include "io/settled_bed.hpp"
 #include "io/stl_reader.hpp"
+#include "run/settling.hpp"
 #include "scenario/input_error.hpp"
 
 namespace drumroll {
@@ -92,13 +91,6 @@ void add_explicit(const Scenario& s, dem::Particles& p) {
   }
 }
 
-double rms_speed(const dem::Particles& p) {
-  if (p.empty()) return 0;
-  double s = 0;
-  for (const Vec3& v : p.state.v) s += v.squaredNorm();
-  return std::sqrt(s / static_cast<double>(p.size()));
-}
-
 }  // namespace
 
 std::vector<dem::Wall> build_walls(const Scenario& s) {
@@ -127,8 +119,8 @@ dem::Wall build_container_wall(const Scenario& s, const dem::WallPose& pose) {
   return w;
 }
 
-Scene build_scene(const Scenario& s, const std::optional<dem::WallPose>& container_pose, std::ostream& log,
-                  const dem::Particles* resumed_grains, const std::function<bool()>& interrupted) {
+Scene assemble_scene(const Scenario& s, const std::optional<dem::WallPose>& container_pose, std::ostream& log,
+                     const dem::Particles* resumed_grains) {
   Scene scene;
   std::vector<dem::Wall> walls = build_walls(s);
   const dem::Wall* container = nullptr;
@@ -142,7 +134,6 @@ Scene build_scene(const Scenario& s, const std::optional<dem::WallPose>& contain
       if (w.kind == dem::WallKind::Cylinder) { container = &w; break; }
 
   dem::Particles particles;
-  bool needs_settling = false;
   if (resumed_grains) {
     particles = *resumed_grains;  // the caller restores the world's state before the first step
   } else {
@@ -161,7 +152,7 @@ Scene build_scene(const Scenario& s, const std::optional<dem::WallPose>& contain
       PopulationInfo info;
       bed = generate_population(s.population, walls, container, s.simulation.gravity, s.file, info);
       scene.population = info;
-      needs_settling = s.population.settle_time > 0;
+      scene.needs_settling = s.population.settle_time > 0;
       log << "generated " << info.count << " grains (" << info.mass * 1e3 << " g, solid volume "
           << info.solid_volume * 1e6 << " cm^3";
       if (info.container_volume > 0) log << ", bed ~" << 100 * info.bed_fill() << " % of the container at packing " << info.packing_fraction;
@@ -195,46 +186,14 @@ Scene build_scene(const Scenario& s, const std::optional<dem::WallPose>& contain
   scene.world = std::make_unique<dem::World>(std::move(particles), std::move(walls), s.particle_law, s.wall_law, ws);
   dem::World& world = *scene.world;
   if (s.container.present) world.set_reference_height(0.0);  // potential energy from the floor
-  if (resumed_grains) return scene;
-  world.initialize();
+  if (!resumed_grains) world.initialize();
+  return scene;
+}
 
-  if (needs_settling) {
-    SettlingInfo info;
-    const double t0 = omp_get_wtime();
-    const std::int64_t check = std::max<std::int64_t>(1, static_cast<std::int64_t>(2e-3 / scene.dt));
-    const double min_time = std::min(s.population.settle_time, 0.05);
-    double last_report = t0;
-    std::int64_t last_steps = 0;
-    while (world.time() < s.population.settle_time) {
-      for (std::int64_t k = 0; k < check; ++k) world.step();
-      if (interrupted && interrupted()) throw SettlingInterrupted(world.time());
-      info.rms_speed = rms_speed(world.particles());
-      if (world.time() >= min_time && info.rms_speed < s.population.settle_speed) break;
-      // Settling a paper-sized bed takes half an hour: say how it goes. It ends at settle_time at
-      // the latest, so the ETA is an upper bound.
-      if (const double now = omp_get_wtime(); now - last_report >= s.output.progress_every) {
-        const double rate = static_cast<double>(world.steps() - last_steps) / (now - last_report);
-        const double eta = (now - t0) * (s.population.settle_time - world.time()) / world.time();
-        log << "  settling: t = " << world.time() << " / " << s.population.settle_time << " s, rms grain speed "
-            << info.rms_speed << " m/s (done below " << s.population.settle_speed << "), "
-            << rate * static_cast<double>(world.particles().size()) << " particle-steps/s, ETA at most "
-            << static_cast<int>(eta / 60) << " min " << static_cast<int>(eta) % 60 << " s\n";
-        last_report = now, last_steps = world.steps();
-      }
-    }
-    info.time = world.time();
-    info.steps = world.steps();
-    info.wall_time = omp_get_wtime() - t0;
-    log << "settled for " << info.time << " s (" << info.steps << " steps, " << info.wall_time
-        << " s wall), rms grain speed " << info.rms_speed << " m/s\n";
-    scene.settling = info;
-    if (!s.population.save_settled.empty()) {
-      const dem::WallPose frame = scene.container_wall >= 0 ? world.walls()[scene.container_wall].pose : dem::WallPose{};
-      io::write_settled_bed(s.population.save_settled, world.particles(), frame);
-      log << "settled bed saved to " << s.population.save_settled << "\n";
-    }
-    world.restart_clock_and_ledger();
-  }
+
+Scene build_scene(const Scenario& s, const std::optional<dem::WallPose>& container_pose, std::ostream& log) {
+  Scene scene = assemble_scene(s, container_pose, log);
+  settle_bed(s, scene, log);
   return scene;
 }
 

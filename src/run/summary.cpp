@@ -126,11 +126,20 @@ void SummaryBuilder::write(const std::string& path, const RunResult& r, const Ru
                       {"transition_radius", s_.ramp.transition_radius},
                       {"flat_x", optional_number(coupling::flat_start_x(s_))},
                       {"motion", s_.motion.mode},
-                      {"substeps", s_.motion.substeps},
                       {"max_speed", log_->max_speed()},
                       {"final_x", c.x},
                       {"final_speed", std::hypot(c.vx, c.vy)}};
+    // Prescribed motion has no Bullet steps to sub-divide.
+    if (s_.motion.mode == "free") j["container"]["substeps"] = s_.motion.substeps;
   }
+  j["warnings"] = s_.warnings;
+  // The intervals as run, in whole steps (output_schedule notes any rounding).
+  const double dt = world_.dt();
+  auto interval = [&](std::int64_t steps) { return steps > 0 ? json(static_cast<double>(steps) * dt) : json(nullptr); };
+  j["output"] = {{"series_every_s", interval(schedule_.series_every)},
+                 {"snapshot_every_s", interval(schedule_.snapshot_every)},
+                 {"checkpoint_every_s", interval(schedule_.checkpoint_every)},
+                 {"rounding_notes", schedule_.notes}};
   const dem::Profile& pr = world_.profile();
   j["profile_s"] = {{"integrate", pr.integrate}, {"walls_move", pr.walls_move}, {"neighbors", pr.neighbors},
                     {"pair_contacts", pr.pair_contacts}, {"wall_contacts", pr.wall_contacts},

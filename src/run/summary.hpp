@@ -7,6 +7,7 @@
 
 #include "coupling/container_log.hpp"
 #include "dem/world.hpp"
+#include "run/output_schedule.hpp"
 #include "run/run.hpp"
 #include "run/scene.hpp"
 
@@ -24,8 +25,8 @@ struct RunTiming {
 
 class SummaryBuilder {
  public:
-  SummaryBuilder(const Scenario& s, const Scene& scene, const dem::World& world)
-      : s_(s), scene_(scene), world_(world) {}
+  SummaryBuilder(const Scenario& s, const Scene& scene, const dem::World& world, const OutputSchedule& schedule)
+      : s_(s), scene_(scene), world_(world), schedule_(schedule) {}
   void set_container(const coupling::ContainerLog* log, double mass, double inertia, double initial_energy) {
     log_ = log, container_mass_ = mass, container_inertia_ = inertia, container_e0_ = initial_energy;
   }
@@ -44,6 +45,7 @@ class SummaryBuilder {
   const Scenario& s_;
   const Scene& scene_;
   const dem::World& world_;
+  const OutputSchedule& schedule_;
   const coupling::ContainerLog* log_ = nullptr;
   double container_mass_ = 0, container_inertia_ = 0, container_e0_ = 0;
   std::vector<double> resumed_at_;

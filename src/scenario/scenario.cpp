@@ -261,6 +261,9 @@ void read_rigid(TableReader& root, Scenario& s, const std::string& file) {
     s.stop.end_run = t.boolean("end_run", s.stop.end_run);
     t.finish();
   }
+  if (s.container.frozen_fill && s.motion.mode == "prescribed")
+    throw_key_error(file, "container.frozen_fill", "true",
+                    "glues the fill to a free-rolling container; motion.mode = \"prescribed\" moves it along a trace");
   if ((s.ramp.present || root.has_table("floor") || s.motion.mode == "prescribed") && !s.container.present)
     throw InputError(file + ": [ramp], [floor] and [motion] need a [container]");
   if (s.container.present && s.motion.mode == "free" && !s.ramp.present)
@@ -271,22 +274,28 @@ void read_rigid(TableReader& root, Scenario& s, const std::string& file) {
 }  // namespace
 
 namespace {
+// A value as one line of text; a number as the shortest text that reads back as the same double
+// (0.7, not 0.69999999999999996).
+std::string value_text(const toml::node& node) {
+  std::ostringstream o;
+  if (const auto* f = node.as_floating_point()) {
+    char buf[32];
+    o << std::string_view(buf, std::to_chars(buf, buf + sizeof buf, f->get()).ptr - buf);
+  } else {
+    node.visit([&](const auto& v) { o << v; });
+  }
+  std::string text = o.str();
+  std::replace(text.begin(), text.end(), '\n', ' ');
+  return text;
+}
+
 void flatten(const toml::node& node, const std::string& key, std::vector<std::pair<std::string, std::string>>& out) {
   if (const toml::table* t = node.as_table()) {
     for (const auto& [k, v] : *t) flatten(v, key.empty() ? std::string(k.str()) : key + "." + std::string(k.str()), out);
   } else if (const toml::array* a = node.as_array(); a && a->is_array_of_tables()) {
     for (std::size_t i = 0; i < a->size(); ++i) flatten(*a->get(i), key + "." + std::to_string(i), out);
   } else {
-    std::ostringstream o;
-    if (const auto* f = node.as_floating_point()) {
-      char buf[32];  // shortest text that reads back as the same double: 0.7, not 0.69999999999999996
-      o << std::string_view(buf, std::to_chars(buf, buf + sizeof buf, f->get()).ptr - buf);
-    } else {
-      node.visit([&](const auto& v) { o << v; });
-    }
-    std::string text = o.str();
-    std::replace(text.begin(), text.end(), '\n', ' ');  // one line per key in the checkpoint
-    out.emplace_back(key, text);
+    out.emplace_back(key, value_text(node));
   }
 }
 
@@ -298,6 +307,39 @@ std::vector<std::pair<std::string, std::string>> state_keys(const toml::table& r
   std::sort(kept.begin(), kept.end());
   return kept;
 }
+// Keys accepted by their table but without effect in this scenario, named with their values and
+// the reason (one warning per reason), so that a value a user set is never silently dropped.
+void note_ignored_keys(const toml::table& root, Scenario& s) {
+  auto ignored = [&](const std::vector<std::string>& keys, const std::string& why) {
+    std::string given;
+    for (const std::string& key : keys) {
+      const toml::node* n = root.at_path(key).node();
+      if (!n) continue;
+      given += (given.empty() ? "" : ", ") + (n->is_table() ? "[" + key + "]" : key + " = " + value_text(*n));
+    }
+    if (!given.empty()) s.warnings.push_back(s.file + ": ignored: " + given + ": " + why);
+  };
+  if (!s.population.from.empty()) {
+    std::vector<std::string> generator;
+    for (const char* k : {"shape", "count", "fill", "packing_fraction", "density", "seed", "radius", "radius_min",
+                          "radius_max", "major_axis_min", "major_axis_max", "major_axis_is", "aspect_min", "aspect_max",
+                          "blockiness_min", "blockiness_max", "spheres_of_equal_volume", "region_min", "region_max",
+                          "settle_time", "settle_speed", "save_settled"})
+      generator.push_back(std::string("particles.") + k);
+    ignored(generator, "the grains come from the settled bed particles.from = " + s.population.from);
+  } else if (s.population.present && s.population.settle_time == 0) {
+    ignored({"particles.save_settled"}, "particles.settle_time = 0: the bed is not settled");
+  }
+  if (s.container.mass)
+    ignored({"container.density"}, "container.mass is given (the inertia comes from 'inertia', else m R_outer^2)");
+  if (s.motion.mode == "prescribed")
+    ignored({"motion.substeps", "container.rolling_resistance", "ramp.friction", "ramp.restitution"},
+            "motion.mode = \"prescribed\" moves the container along its kinematics trace");
+  else
+    ignored({"motion.kinematics"}, "motion.mode = \"free\": the container rolls under its own dynamics");
+  if (!s.container.present) ignored({"stop", "reference"}, "the scenario has no [container]");
+}
+
 }  // namespace
 
 Scenario parse_scenario(const std::string& text, const std::string& file,
@@ -367,6 +409,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file,
     t.finish();
   }
   root.finish();
+  note_ignored_keys(root_table, s);
   if (s.particles.empty() && !s.population.present && !s.container.present && s.walls.empty())
     throw InputError(file + ": the scenario has no particles and no walls");
   return s;

@@ -153,6 +153,9 @@ struct Scenario {
   // written after --set: all keys except [output], [reference], simulation.t_end and stop.end_run,
   // which a resumed run may change. A checkpoint is only resumed under the same keys.
   std::vector<std::pair<std::string, std::string>> state_keys;
+  // Keys that were given but have no effect in this scenario, each with its reason; `run` and
+  // `check` print them and the summary keeps them.
+  std::vector<std::string> warnings;
 };
 
 // Key=value overrides from the command line (`--set contact.friction=0.3`).

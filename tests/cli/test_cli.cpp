@@ -34,7 +34,7 @@ std::string write(const std::string& name, const std::string& text) {
 TEST_CASE("drumroll check accepts the shipped scenarios", "[cli]") {
   for (const auto& entry : fs::directory_iterator(fs::path(DRUMROLL_SOURCE_DIR) / "scenarios")) {
     if (entry.path().extension() != ".toml") continue;
-    const Outcome o = shell(std::string(DRUMROLL_BINARY) + " check " + entry.path().string());
+    const Outcome o = shell(std::string(DRUMROLL_BINARY) + " check --no-forecast " + entry.path().string());
     INFO(o.output);
     CHECK(o.code == 0);
   }

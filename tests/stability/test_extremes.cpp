@@ -109,23 +109,36 @@ TEST_CASE("stiffness from 60 to 6e5 N/m with the step following", "[stability]")
   }
 }
 
-TEST_CASE("the step at 0.05, 0.2 and 0.5 of the critical step runs or stops; at 1.0 it is stopped", "[stability]") {
-  // Measured on this pour: 0.05 closes to 0.2 %, 0.2 to 5 %; at 0.5 a collision takes about three
-  // steps and the energy error reaches the 20 % watch within 40 ms.
-  SECTION("0.05") { require_stable(run_case("dt005", kPour, {{"simulation.dt_fraction", "0.05"}}), 0.01); }
-  SECTION("0.2") { require_stable(run_case("dt02", kPour, {{"simulation.dt_fraction", "0.2"}}), 0.06); }
+TEST_CASE("the ledger error shrinks at least linearly with the step", "[stability]") {
+  // Velocity Verlet is second order in the trajectory and the dashpot's work first order, so
+  // halving the step must at least halve the energy balance error; an error that does not shrink
+  // is a bias in the ledger, not a step error.
+  std::vector<double> error;
+  for (const char* fraction : {"0.05", "0.1", "0.2"}) {
+    const Outcome o = run_case(std::string("dt") + fraction, kPour, {{"simulation.dt_fraction", fraction}});
+    INFO("dt_fraction " << fraction << ": " << o.message);
+    REQUIRE(o.status == RunStatus::Completed);
+    CHECK(o.finite_series);
+    error.push_back(o.balance());
+  }
+  INFO("balance errors at 0.05, 0.1, 0.2: " << error[0] << ", " << error[1] << ", " << error[2]);
+  CHECK(error[0] < 0.01);
+  CHECK(error[1] >= 2 * error[0]);
+  CHECK(error[2] >= 2 * error[1]);
+  // Extrapolated as a f + b f^2 through 0.1 and 0.2, the error at 0.5 exceeds the 20 % watch, so
+  // a run at 0.5 must stop as unstable (the next test).
+  const double b = (error[2] / 0.2 - error[1] / 0.1) / 0.1, a = error[1] / 0.1 - b * 0.1;
+  CHECK(a * 0.5 + b * 0.25 > 0.2);
+}
+
+TEST_CASE("at 0.5 of the critical step and at the critical step the watch stops the run, naming the step", "[stability]") {
   for (const char* fraction : {"0.5", "1.0"}) {
     DYNAMIC_SECTION(fraction) {
       const Outcome o = run_case(std::string("dt") + fraction, kPour, {{"simulation.dt_fraction", fraction}, {"simulation.t_end", "0.5"}});
       CHECK(o.finite_series);
-      if (std::string(fraction) == "1.0") CHECK(o.status == RunStatus::Unstable);
-      if (o.status == RunStatus::Completed) {
-        CHECK(o.balance() < 0.2);
-      } else {
-        CHECK(o.status == RunStatus::Unstable);
-        CHECK_THAT(o.message, Catch::Matchers::Contains("the time step"));
-        CHECK_THAT(o.message, Catch::Matchers::Contains(std::string(fraction == std::string("0.5") ? "0.5" : "1") + " x the critical step"));
-      }
+      CHECK(o.status == RunStatus::Unstable);
+      CHECK_THAT(o.message, Catch::Matchers::Contains("the time step"));
+      CHECK_THAT(o.message, Catch::Matchers::Contains(std::string(fraction == std::string("0.5") ? "0.5" : "1") + " x the critical step"));
     }
   }
 }
@@ -204,9 +217,19 @@ series_every = 1e-5
 )";
   const Outcome o = run_case("drop", drop, {});
   require_stable(o, 0.01);
-  // Peak overlap at 5 m/s is v sqrt(m*/k) = 0.29 r: large but well inside the 50 % watch.
-  CHECK(o.max_overlap_ratio > 0.15);
-  CHECK(o.max_overlap_ratio < 0.5);
+  // Closed form: the peak overlap of a linear spring-dashpot hit at speed v is
+  // (v / w0) exp(-zeta / sqrt(1 - zeta^2) atan(sqrt(1 - zeta^2) / zeta)), w0 = sqrt(k / m*).
+  // The grain meets the bed at 5.0-5.08 m/s (5 m/s plus 4 cm of fall, the bed falling at most
+  // 8 cm/s); a head-on hit on a free grain (m* = m / 2) gives 0.253 r, and no hit can exceed that
+  // on an immovable one (m* = m) at 5.08 m/s. A hit within 53 deg of head-on gives above 0.6 of
+  // the free value.
+  const double r = 0.6e-3, m = 1600 * 4.0 / 3.0 * kPi * r * r * r, k = 600, e = 0.75;
+  const double zeta = -std::log(e) / std::sqrt(kPi * kPi + std::log(e) * std::log(e));
+  const double damping = std::exp(-zeta / std::sqrt(1 - zeta * zeta) * std::atan(std::sqrt(1 - zeta * zeta) / zeta));
+  auto peak = [&](double v, double reduced_mass) { return v * std::sqrt(reduced_mass / k) * damping / r; };
+  INFO("free partner head-on " << peak(5.0, m / 2) << " r, immovable partner " << peak(5.08, m) << " r");
+  CHECK(o.max_overlap_ratio > 0.6 * peak(5.0, m / 2));
+  CHECK(o.max_overlap_ratio < peak(5.08, m));
 }
 
 TEST_CASE("a single grain and no grains", "[stability]") {

@@ -162,6 +162,12 @@ Scene assemble_scene(const Scenario& s, const std::optional<dem::WallPose>& cont
   }
 
   scene.limits = dem::step_limits(particles, s.particle_law, s.wall_law);
+  // An overflowing stiffness or grain mass makes the step 0 or infinite: refuse it here rather
+  // than run a scene whose first step is already nonsense.
+  if (!particles.empty() && !(scene.limits.critical > 0 && std::isfinite(scene.limits.critical)))
+    throw InputError(s.file + ": the critical step of these grains is " + number_text(scene.limits.critical) +
+                     " s (from contact.k_n = " + number_text(s.particle_law.k_n) + " N/m, contact.wall.k_n = " +
+                     number_text(s.wall_law.k_n) + " N/m and the grain masses): a stiffness or a density is out of range");
   if (s.simulation.dt) {
     scene.dt = *s.simulation.dt;
     if (scene.dt > scene.limits.critical) {

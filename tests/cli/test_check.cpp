@@ -126,3 +126,24 @@ TEST_CASE("a sweep refuses a negative --case instead of running every case", "[c
   CHECK(o.code == 2);
   CHECK_THAT(o.err, Contains("--case -3"));
 }
+
+TEST_CASE("the command line refuses empty, binary and truncated scenario files with exit code 2, never a crash", "[cli]") {
+  std::ifstream in(kQuick);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string binary(512, '\0');
+  for (std::size_t i = 0; i < binary.size(); ++i) binary[i] = static_cast<char>((i * 7919 + 13) % 256);
+  const std::vector<std::pair<std::string, std::string>> files = {
+      {"drumroll_empty.toml", ""},
+      {"drumroll_binary.toml", binary},
+      {"drumroll_cut.toml", text.substr(0, text.find("[container]") + 14)},  // cut inside a table header's line
+  };
+  for (const auto& [name, content] : files) {
+    const std::string f = write(name, content);
+    for (const char* command : {" check ", " run "}) {
+      const Outcome o = shell("timeout 60 " + kBin + command + f + (std::string(command) == " run " ? " --quiet" : ""));
+      INFO(name << command << o.out << o.err);
+      CHECK(o.code == 2);
+      CHECK_THAT(o.out + o.err, Contains(name));
+    }
+  }
+}

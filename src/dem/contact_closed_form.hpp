@@ -11,7 +11,7 @@ namespace drumroll::dem {
 struct LinearContactOscillator {
   double w0, zeta, wd;  // natural and damped frequency [rad/s], damping ratio
   LinearContactOscillator(const ContactLaw& law, double m_eff)
-      : w0(std::sqrt(law.k_n / m_eff)), zeta(law.damping_ratio), wd(w0 * std::sqrt(1 - zeta * zeta)) {}
+      : w0(std::sqrt(law.k_n / m_eff)), zeta(damping_ratio(law)), wd(w0 * std::sqrt(1 - zeta * zeta)) {}
   double duration() const { return kPi / wd; }
   // Peak overlap of an impact at normal speed v0, at the time the overlap rate vanishes.
   double max_overlap(double v0) const {

@@ -1,9 +1,9 @@
 #pragma once
-// The contact pipeline shared by every shape pair and wall: geometry -> relative velocity ->
-// normal force -> tangential force. Pure function of its arguments plus the pair's spring history.
+// One contact of a given geometry (walls, tests): its relative velocities into the contact law
+// (contact_law.hpp), the function the pair lanes call too. Pure function of its arguments plus
+// the pair's spring history.
 #include "dem/contact_geometry.hpp"
-#include "dem/contact_normal.hpp"
-#include "dem/contact_tangential.hpp"
+#include "dem/contact_law.hpp"
 
 namespace drumroll::dem {
 
@@ -20,25 +20,14 @@ struct ContactResult {
 //  the half-step velocity there would lag the damping by half a step: a first-order error in the
 //  restitution and in the energy ledger; the prediction makes both second order.
 // damping: the pair's C_n (normal_damping); xi: the pair's tangential spring (in/out).
-inline ContactResult contact_force(const ContactLaw& law, const ContactGeometry& g,
+inline ContactResult contact_force(const LawTerms& law, const ContactGeometry& g,
                                    const Vec3& v_half, const Vec3& v_end, double damping, double dt,
                                    Vec3& xi) {
-  const double vn_end = v_end.dot(g.normal);
-  const Vec3 vt_half = v_half - v_half.dot(g.normal) * g.normal;
-  const Vec3 vt_end = v_end - vn_end * g.normal;
-  const NormalForce fn = normal_force(law, g.overlap, vn_end, damping, dt);
-  rotate_into_tangent_plane(xi, g.normal);
-  const TangentialForce ft = tangential_force(law, xi, vt_half, vt_end, fn.force, fn.damping, dt);
-  ContactResult r;
-  r.force = fn.force * g.normal + ft.force;
-  r.e_normal = fn.dashpot_energy;
-  r.e_tangential = ft.dashpot_energy;
-  r.e_sliding = ft.sliding_energy;
-  return r;
-}
-
-inline double normal_elastic_energy(const ContactLaw& law, double overlap) {
-  return overlap > 0.0 ? 0.5 * law.k_n * overlap * overlap : 0.0;
+  const LawResult r = contact_law(law, g.normal.data(), g.overlap, v_half.data(), v_end.data(), damping, dt, xi.data());
+  ContactResult out;
+  out.force = Vec3(r.f[0], r.f[1], r.f[2]);
+  out.e_normal = r.e_normal, out.e_tangential = r.e_tangential, out.e_sliding = r.e_sliding;
+  return out;
 }
 
 }  // namespace drumroll::dem

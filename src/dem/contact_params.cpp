@@ -50,9 +50,9 @@ double damping_ratio_for_clipped_restitution(double e) {
   return 0.5 * (lo + hi);
 }
 
-void finalize(ContactLaw& law) {
-  law.damping_ratio = law.clip_attractive ? damping_ratio_for_clipped_restitution(law.restitution)
-                                          : damping_ratio_for_restitution(law.restitution);
+double damping_ratio(const ContactLaw& law) {
+  return law.clip_attractive ? damping_ratio_for_clipped_restitution(law.restitution)
+                             : damping_ratio_for_restitution(law.restitution);
 }
 
 }  // namespace drumroll::dem

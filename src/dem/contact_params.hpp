@@ -1,6 +1,6 @@
 #pragma once
-// Contact-law coefficients for one pair category (particle-particle or particle-wall), validated
-// and mixed once at setup so the force loops only read them.
+// Contact-law inputs for one pair category (particle-particle or particle-wall), as the scenario
+// gives them. What the force loops read is derived from these once (LawTerms, contact_law.hpp).
 
 namespace drumroll::dem {
 
@@ -11,8 +11,6 @@ struct ContactLaw {
   double friction = 0.7;                  // Coulomb coefficient mu [-]
   double tangential_damping_ratio = 1.0;  // C_t = ratio * C_n [-]
   bool clip_attractive = false;           // clip the total normal force at zero
-  // Derived: damping ratio zeta such that C_n = 2 zeta sqrt(m* k_n) gives the target e.
-  double damping_ratio = 0.0;
 };
 
 // Damping ratio of the unclipped linear spring-dashpot giving restitution e:
@@ -26,7 +24,8 @@ double clipped_restitution(double zeta);
 // Damping ratio that makes the clipped model rebound with restitution e (inverted by bisection).
 double damping_ratio_for_clipped_restitution(double e);
 
-// Fills law.damping_ratio from its restitution and clipping choice.
-void finalize(ContactLaw& law);
+// The damping ratio zeta of a law, C_n = 2 zeta sqrt(m* k_n): the one that gives its restitution
+// with its clipping choice.
+double damping_ratio(const ContactLaw& law);
 
 }  // namespace drumroll::dem

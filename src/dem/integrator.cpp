@@ -59,9 +59,8 @@ struct AnisotropicBlock {
 std::size_t blocks_of_four(std::size_t n) { return (n + 3) / 4; }
 
 // The opening kick's rotational part and the turn of N blocks of grains with full inertia
-// tensors, their free rotations side by side (rotation_lanes.hpp). Paper scene from t = 0.617 s,
-// 200 steps, 1 thread, interleaved: integration phase 0.40-0.42 s against 0.49-0.50 s one block
-// at a time (the results differ from that form at round-off level).
+// tensors, their free rotations side by side (rotation_lanes.hpp): faster than one block at a
+// time (bench/README.md), with results that differ from that form at round-off level.
 template <int N>
 void kick_and_turn(ParticleState& s, AnisotropicBlock* g, double h, double dt) {
   QuatLanes q[N];
@@ -157,8 +156,8 @@ inline void turn_sphere(double* __restrict q, const double* __restrict omega, do
 
 // turn_sphere for the block of four spheres from `first`. The series is the rule (|e| below 1e-5
 // means |h omega| below 3e-3 rad): only a block with a larger e pays for square roots and
-// divisions, which the SIMD form evaluated for every lane (perf, analytic drum: 17 % of
-// kick_drift's samples on that division and square root). Test: test_sphere_turn.cpp.
+// divisions, which the SIMD form evaluated for every lane and which were then the hot spot of
+// kick_drift. Test: test_sphere_turn.cpp.
 void turn_spheres(ParticleState& st, std::size_t first, double h) {
   static_assert(sizeof(Quat) == 4 * sizeof(double) && sizeof(Vec3) == 3 * sizeof(double));
   double* __restrict q = st.q[first].coeffs().data();

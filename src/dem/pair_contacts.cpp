@@ -8,10 +8,9 @@
 // lists without a branch the pairs that touch or have just come apart (known from one activity
 // byte per candidate, not from its 40-byte history); then the forces of that list, eight pairs
 // at a time in SIMD lanes (pair_lanes.hpp), fetching the histories ahead, and added to
-// the grains in list order. In the rotating drum 93 % of the candidates are apart (about 15 000
-// of 215 000 touch in a step), so the first pass no longer streams their histories. The pairs
-// and the order of every sum are those of a one-pass loop; the lanes' arithmetic equals the
-// scalar contact law's up to the compiler's fusing of multiply-adds.
+// the grains in list order. Most candidates are apart (in the rotating drum about one in
+// fifteen touches), so the first pass does not stream their histories. The pairs and the order
+// of every sum are those of a one-pass loop; the lanes call the one contact law (contact_law.hpp).
 //
 // Scenes with super-quadrics go in three passes per range: screening in list order (what needs
 // no solve is settled there, and cold starts are solved), the warm-started solves eight at a
@@ -48,8 +47,7 @@ struct GrainSums {
 constexpr std::size_t kPrefetchAhead = 8;
 // How many candidates ahead the mixed loop's screening fetches the partner (its prepared body,
 // three cache lines, and position) and the warm start. The screening waits on these loads, not
-// on arithmetic: fetched ahead, the paper scene's pair phase took 6.1 s instead of 6.8-7.0 s
-// (one thread, 200 steps after release, interleaved runs; with the force pass's fetches below).
+// on arithmetic, so fetching them ahead shortens the paper scene's pair phase (bench/README.md).
 constexpr std::int32_t kScreenAhead = 8;
 
 struct PairRef {
@@ -106,7 +104,7 @@ double World::compute_contacts(double dt_history) {
   const ParticleProperties& pr = particles_.props;
   auto& diss = particles_.energy.dissipated;
   const std::int64_t n = static_cast<std::int64_t>(particles_.size());
-  const ContactLaw& law = pp_law_;
+  const LawTerms& law = pp_terms_;
   const Vec3 gravity = settings_.gravity;
 
   const double dt = settings_.dt;

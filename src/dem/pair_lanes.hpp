@@ -1,9 +1,10 @@
 #pragma once
-// The contact of two spheres, sphere_sphere() followed by contact_force(), for kPairLanes
-// pairs at once. A touching pair is a long dependency chain (a square root, a division, the
+// The contact of two spheres, sphere_sphere() followed by the contact law, for kPairLanes pairs
+// at once. A touching pair is a long dependency chain (a square root, a division, the
 // tangent-plane rotation, the Coulomb cap) with branches that the drum's sliding contacts make
-// unpredictable; here the branches become selects and the pairs advance side by side in SIMD
-// lanes. tests/dem/test_sphere_pair_lanes.cpp holds it to the scalar functions it mirrors.
+// unpredictable; here the branches are selects (contact_law() is written so) and the pairs
+// advance side by side in SIMD lanes. tests/dem/test_pair_lanes.cpp holds the lanes to
+// sphere_sphere() + contact_force() pair by pair.
 //
 // Each lane is one pair with grain i's and grain j's state copied in; the caller gathers the
 // pairs, calls solve_sphere_pairs() and adds the results to the grains in its own order.
@@ -11,7 +12,7 @@
 #include <cstdint>
 #include <limits>
 
-#include "dem/contact_params.hpp"
+#include "dem/contact_law.hpp"
 #include "dem/math.hpp"
 
 namespace drumroll::dem {
@@ -21,9 +22,7 @@ inline constexpr int kPairLanes = 8;
 // What the pair pass reads of a grain's motion, copied from the particle arrays once a step:
 // two cache lines instead of one in each of six arrays. The force pass gathers it for both grains
 // of every touching pair, the screening's slack and carry read v and omega of the first line.
-// Paper scene, 800 steps on 2 threads, six interleaved rounds each (bench/README.md): the loop
-// took 6 % less time in the packed bed after release (t = 0.1 s) and 5 % less at the end
-// (t = 0.9 s), 3 % more at t = 0.3 s, where few pairs touch and the copy barely pays back.
+// The copy pays in packed beds and barely breaks even where few pairs touch (bench/README.md).
 struct alignas(64) GrainMotion {
   Vec3 v, omega, x, v_end, omega_end;  // at t(n+1/2), x at t(n+1), the predictions at t(n+1)
   double inv_mass;
@@ -56,11 +55,7 @@ struct PairLanes {
 // are counted (contact_force's dt). kSpheres: the geometry from the centres and radii, else
 // given.
 template <bool kSpheres>
-inline void solve_pairs(const ContactLaw& law, double dt, PairLanes& p) {
-  const double k_n = law.k_n, k_t = law.k_t, mu = law.friction;
-  const double zeta = law.damping_ratio, tangential_ratio = law.tangential_damping_ratio;
-  // The clipped law floors the normal force at zero; the unclipped one never reaches this floor.
-  const double floor = law.clip_attractive ? 0.0 : -std::numeric_limits<double>::infinity();
+inline void solve_pairs(const LawTerms& c, double dt, PairLanes& p) {
 #pragma omp simd
   for (int l = 0; l < PairLanes::W; ++l) {
     // A lane that does not touch still runs the arithmetic (on a safe geometry); its results
@@ -95,62 +90,24 @@ inline void solve_pairs(const ContactLaw& law, double dt, PairLanes& p) {
     const double ey = p.vi_end[1][l] + (p.wi_end[2][l] * aix - p.wi_end[0][l] * aiz) - p.vj_end[1][l] - (p.wj_end[2][l] * ajx - p.wj_end[0][l] * ajz);
     const double ez = p.vi_end[2][l] + (p.wi_end[0][l] * aiy - p.wi_end[1][l] * aix) - p.vj_end[2][l] - (p.wj_end[0][l] * ajy - p.wj_end[1][l] * ajx);
 
-    // normal_damping, once per contact.
-    const double c_n = p.damping[l] == 0.0
-                           ? 2.0 * zeta * std::sqrt(1.0 / (p.inv_mi[l] + p.inv_mj[l]) * k_n)
-                           : p.damping[l];
-
-    // normal_force: the dashpot on the predicted normal velocity.
-    const double vn_end = ex * nx + ey * ny + ez * nz;
-    const double vn_half = hx * nx + hy * ny + hz * nz;
-    const double vth_x = hx - vn_half * nx, vth_y = hy - vn_half * ny, vth_z = hz - vn_half * nz;
-    const double vte_x = ex - vn_end * nx, vte_y = ey - vn_end * ny, vte_z = ez - vn_end * nz;
-    const double elastic = k_n * overlap;
-    double dashpot = -c_n * vn_end;
-    if (elastic + dashpot < floor) dashpot = -elastic;
-    const double fn = elastic + dashpot;
-    const double e_normal = -dashpot * vn_end * dt;
-
-    // rotate_into_tangent_plane: the spring loses its normal part and keeps its length.
-    double sx = p.spring[0][l], sy = p.spring[1][l], sz = p.spring[2][l];
-    const double before = sx * sx + sy * sy + sz * sz;
-    const double along = sx * nx + sy * ny + sz * nz;
-    sx -= along * nx, sy -= along * ny, sz -= along * nz;
-    const double e = before > 0.0 ? along * along / before : 0.0;
-    const double rescale = e < 1e-5 ? 1.0 + e * (0.5 + 0.375 * e) : (e < 1.0 ? 1.0 / std::sqrt(e < 1.0 ? 1.0 - e : 1.0) : 1.0);
-    sx *= rescale, sy *= rescale, sz *= rescale;
-
-    // tangential_force: spring plus dashpot, capped at mu F_n (both scaled when sliding).
-    const double stored_before = 0.5 * k_t * (sx * sx + sy * sy + sz * sz);
-    sx += vth_x * dt, sy += vth_y * dt, sz += vth_z * dt;
-    const double c_t = tangential_ratio * c_n;
-    const double tx = -k_t * sx - c_t * vte_x, ty = -k_t * sy - c_t * vte_y, tz = -k_t * sz - c_t * vte_z;
-    const double limit = mu * (fn > 0.0 ? fn : 0.0);
-    const double trial2 = tx * tx + ty * ty + tz * tz;
-    const bool sliding = trial2 > limit * limit;
-    const double scale = sliding ? limit / std::sqrt(sliding ? trial2 : 1.0) : 1.0;
-    const double ftx = tx * scale, fty = ty * scale, ftz = tz * scale;
-    sx *= scale, sy *= scale, sz *= scale;
-    const double vte2 = vte_x * vte_x + vte_y * vte_y + vte_z * vte_z;
-    const double e_tangential = (sliding ? scale * c_t : c_t) * vte2 * dt;
-    const double e_sliding =
-        sliding ? -(ftx * vte_x + fty * vte_y + ftz * vte_z) * dt - e_tangential -
-                      (0.5 * k_t * (sx * sx + sy * sy + sz * sz) - stored_before)
-                : 0.0;
-
-    const double fx = fn * nx + ftx, fy = fn * ny + fty, fz = fn * nz + ftz;
+    // C_n once per contact, then the law.
+    const double c_n = p.damping[l] == 0.0 ? normal_damping(c, 1.0 / (p.inv_mi[l] + p.inv_mj[l])) : p.damping[l];
+    const double n[3] = {nx, ny, nz}, h[3] = {hx, hy, hz}, e[3] = {ex, ey, ez};
+    double sp[3] = {p.spring[0][l], p.spring[1][l], p.spring[2][l]};
+    const LawResult r = contact_law(c, n, overlap, h, e, c_n, dt, sp);
+    const double fx = r.f[0], fy = r.f[1], fz = r.f[2];
     p.touching[l] = touching;
     p.force[0][l] = fx, p.force[1][l] = fy, p.force[2][l] = fz;
     p.torque_i[0][l] = aiy * fz - aiz * fy, p.torque_i[1][l] = aiz * fx - aix * fz, p.torque_i[2][l] = aix * fy - aiy * fx;
     p.torque_j[0][l] = ajy * fz - ajz * fy, p.torque_j[1][l] = ajz * fx - ajx * fz, p.torque_j[2][l] = ajx * fy - ajy * fx;
-    p.e_normal[l] = e_normal, p.e_tangential[l] = e_tangential, p.e_sliding[l] = e_sliding;
+    p.e_normal[l] = r.e_normal, p.e_tangential[l] = r.e_tangential, p.e_sliding[l] = r.e_sliding;
     p.overlap[l] = overlap;
     p.damping[l] = c_n;
-    p.spring[0][l] = sx, p.spring[1][l] = sy, p.spring[2][l] = sz;
+    p.spring[0][l] = sp[0], p.spring[1][l] = sp[1], p.spring[2][l] = sp[2];
   }
 }
 
-inline void solve_sphere_pairs(const ContactLaw& law, double dt, PairLanes& p) { solve_pairs<true>(law, dt, p); }
-inline void solve_pairs_at_contacts(const ContactLaw& law, double dt, PairLanes& p) { solve_pairs<false>(law, dt, p); }
+inline void solve_sphere_pairs(const LawTerms& law, double dt, PairLanes& p) { solve_pairs<true>(law, dt, p); }
+inline void solve_pairs_at_contacts(const LawTerms& law, double dt, PairLanes& p) { solve_pairs<false>(law, dt, p); }
 
 }  // namespace drumroll::dem

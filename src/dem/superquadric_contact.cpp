@@ -322,8 +322,7 @@ bool carry_superquadric_contact(const SqBody& A, const SqBody& B, const StepMoti
   n *= 1.5 - 0.5 * n.squaredNorm();
   const Vec3 p = A.centre + A.rotation * warm.midway_body + static_cast<double>(warm.point_shift) * n;
   // A's surface point at p against B's, written out per component: with Eigen's cross products
-  // GCC paired the components through stack stores that the loads could not be forwarded from,
-  // and the stalls were a quarter of this function's time (perf, 2026-12-20).
+  // GCC paired the components through stack stores that the loads could not be forwarded from.
   const double ra[3] = {p[0] - ma.centre[0], p[1] - ma.centre[1], p[2] - ma.centre[2]};
   const double rb[3] = {p[0] - mb.centre[0], p[1] - mb.centre[1], p[2] - mb.centre[2]};
   const Vec3 &wa = ma.omega, &wb = mb.omega;

@@ -58,9 +58,8 @@ struct SuperquadricWarmStart {
   // Apart: a lower bound on the distance between the two grains [m]. It shrinks with the
   // grains' motion; while positive no solve is needed. Touching: minus the last overlap, for
   // carry_superquadric_contact, which so finds it in the line the screening has already
-  // fetched. The pair's history, loaded there for its overlap, missed the cache while few pairs
-  // touched (perf, 2026-12-20: the instruction after that load held 14 % of the step's samples
-  // at t = 0.3 s; reading the slack instead cut the loop time there by 9 %).
+  // fetched: the pair's history, loaded there for its overlap, missed the cache while few pairs
+  // touched.
   double slack = 0.0;
   // The last solve's separating direction (common normal, from the higher-index grain into the
   // lower-index one) in the lower-index grain's body frame, kept while the pair is apart; zero

@@ -24,10 +24,9 @@ StepLimits step_limits(const Particles& p, const ContactLaw& pp, const ContactLa
     w2max = std::max({w2max, pair, wall});
     mmin = std::min(mmin, m);
   }
-  const double zeta = std::max(damping_ratio_for_restitution(pp.restitution),
-                               damping_ratio_for_restitution(pw.restitution));
+  // The laws' own damping ratios (a clipped law needs a larger one for the same restitution).
+  const double zpp = damping_ratio(pp), zeta = std::max(zpp, damping_ratio(pw));
   out.critical = 2.0 / std::sqrt(w2max) * (std::sqrt(1.0 + zeta * zeta) - zeta);
-  const double zpp = damping_ratio_for_restitution(pp.restitution);
   const double w0 = std::sqrt(pp.k_n / (0.5 * mmin));
   out.contact_duration = kPi / (w0 * std::sqrt(1.0 - zpp * zpp));
   return out;

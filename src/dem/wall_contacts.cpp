@@ -1,10 +1,8 @@
 // Particle-wall contacts: candidate lists (rebuilt with the neighbour list) and one grain's wall
 // contacts. The contact pass (pair_contacts.cpp) evaluates these for each range of grains right
-// after the range's pairs, and sums the walls' loads per range in a fixed order, so they are
-// independent of the thread count. As a pass of its own over the grains near a wall, it waited
-// on their data: in the paper scene's packed bed about 8 000 of 50 000 grains touch the cylinder
-// side, scattered through the grain order, and their records had left the cache since the pair
-// pass (perf at t = 0.9 s: half the samples of this function on its first loads).
+// after the range's pairs, while the range's grains are still in cache (the grains touching a
+// wall are scattered through the grain order), and sums the walls' loads per range in a fixed
+// order, so they are independent of the thread count.
 #include <omp.h>
 
 #include <algorithm>
@@ -127,8 +125,8 @@ void World::wall_contacts_of(std::size_t i, double dt_history, Vec3& f, Vec3& to
     const Vec3 vwall = w.velocity_at(g.point);
     const Vec3 vrel_half = motion.v + motion.omega.cross(arm) - vwall;
     const Vec3 vrel_end = motion.v_end + motion.omega_end.cross(arm) - vwall;
-    if (h.damping == 0.0) h.damping = normal_damping(pw_law_, m);
-    const ContactResult c = contact_force(pw_law_, g, vrel_half, vrel_end, h.damping, dt_history, h.xi);
+    if (h.damping == 0.0) h.damping = normal_damping(pw_terms_, m);
+    const ContactResult c = contact_force(pw_terms_, g, vrel_half, vrel_end, h.damping, dt_history, h.xi);
     h.overlap = g.overlap;
     f += c.force;
     torque += arm.cross(c.force);
@@ -140,7 +138,7 @@ void World::wall_contacts_of(std::size_t i, double dt_history, Vec3& f, Vec3& to
     particles_.energy.wall_work[i] += c.force.dot(vwall) * dt_history;
   };
   auto release = [&](ContactHistory& h) {
-    diss[kSlidingPW][i] += tangential_elastic_energy(pw_law_, h.xi);
+    diss[kSlidingPW][i] += tangential_elastic_energy(pw_terms_, h.xi);
     h = ContactHistory{};
   };
 

@@ -14,10 +14,8 @@ namespace drumroll::dem {
 World::World(Particles particles, std::vector<Wall> walls, const ContactLaw& particle_law,
              const ContactLaw& wall_law, const WorldSettings& settings)
     : particles_(std::move(particles)), walls_(std::move(walls)), pp_law_(particle_law),
-      pw_law_(wall_law), settings_(settings) {
+      pw_law_(wall_law), pp_terms_(particle_law), pw_terms_(wall_law), settings_(settings) {
   if (!(settings_.dt > 0)) throw std::invalid_argument("time step must be positive");
-  finalize(pp_law_);
-  finalize(pw_law_);
   has_superquadrics_ = !particles_.all_spheres();
   if (settings_.skin <= 0) {
     // Default skin: a fifth of the largest grain's bounding diameter.
@@ -247,14 +245,14 @@ EnergyTotals World::energy() const {
     return pr.mass[i] * g * (height_of(s.x[i]) - reference_height_);
   });
   e.elastic_normal = deterministic_sum(pair_history_.size(), [&](std::size_t k) {
-    return normal_elastic_energy(pp_law_, pair_history_[k].overlap);
+    return normal_elastic_energy(pp_terms_, pair_history_[k].overlap);
   }) + deterministic_sum(wall_list_.history.size(), [&](std::size_t k) {
-    return normal_elastic_energy(pw_law_, wall_list_.history[k].overlap);
+    return normal_elastic_energy(pw_terms_, wall_list_.history[k].overlap);
   });
   e.elastic_tangential = deterministic_sum(pair_history_.size(), [&](std::size_t k) {
-    return tangential_elastic_energy(pp_law_, pair_history_[k].xi);
+    return tangential_elastic_energy(pp_terms_, pair_history_[k].xi);
   }) + deterministic_sum(wall_list_.history.size(), [&](std::size_t k) {
-    return tangential_elastic_energy(pw_law_, wall_list_.history[k].xi);
+    return tangential_elastic_energy(pw_terms_, wall_list_.history[k].xi);
   });
   for (int c = 0; c < kDissipationChannels; ++c) {
     const auto& d = particles_.energy.dissipated[c];

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "dem/contact_lists.hpp"
+#include "dem/contact_law.hpp"
 #include "dem/contact_params.hpp"
 #include "dem/energy_ledger.hpp"
 #include "dem/neighbor_list.hpp"
@@ -17,7 +18,12 @@
 #include "dem/run_blocks.hpp"
 #include "dem/superquadric_contact.hpp"
 #include "dem/wall.hpp"
-#include "restart/state_archive.hpp"
+
+// Checkpoints (src/restart) are a layer above the DEM core: the world only saves into and
+// restores from their archive.
+namespace drumroll::restart {
+class StateArchive;
+}
 
 namespace drumroll::dem {
 
@@ -114,7 +120,8 @@ class World {
 
   Particles particles_;
   std::vector<Wall> walls_;
-  ContactLaw pp_law_, pw_law_;
+  ContactLaw pp_law_, pw_law_;      // as given
+  LawTerms pp_terms_, pw_terms_;    // what the contact loops read, derived from them once
   WorldSettings settings_;
 
   NeighborList nlist_;

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "dem/world.hpp"
+#include "restart/state_archive.hpp"
 
 namespace drumroll::dem {
 

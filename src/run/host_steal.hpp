@@ -1,8 +1,7 @@
 #pragma once
 // The share of the machine's CPU time that the hypervisor gave to other guests ("steal"), from
 // the cpu line of /proc/stat. On a shared VM it explains a slow spell that no change of code
-// does: on this project's 2-core host one run of 221 steps had 48 % of it (2026-12-20), and the
-// same build's steps/s halved. Progress lines and summary.json report it where /proc/stat exists.
+// does. Progress lines and summary.json report it where /proc/stat exists.
 #include <cstdint>
 #include <optional>
 #include <string_view>

@@ -27,7 +27,6 @@ ContactLaw law_with(double e, bool clip = false) {
   law.restitution = e;
   law.friction = 0.7;
   law.clip_attractive = clip;
-  finalize(law);
   return law;
 }
 

@@ -20,7 +20,6 @@ Motion roll(double theta_deg, double mu) {
   const double th = theta_deg * kPi / 180;
   ContactLaw law;
   law.k_n = 600, law.k_t = 600 * 2.0 / 7.0, law.restitution = 0.75, law.friction = mu;
-  finalize(law);
   Particles p;
   SphereSpec s;
   s.radius = r, s.density = rho;

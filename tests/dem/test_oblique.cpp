@@ -48,7 +48,6 @@ ContactLaw make_law(double e, double mu, bool clip, double tangential_damping) {
   ContactLaw law;
   law.k_n = 600, law.k_t = 600 * 2.0 / 7.0, law.restitution = e, law.friction = mu;
   law.clip_attractive = clip, law.tangential_damping_ratio = tangential_damping;
-  finalize(law);
   return law;
 }
 
@@ -76,7 +75,7 @@ TEST_CASE("oblique impacts in the sticking regime follow the linear tangential s
   const double m = kRho * 4.0 / 3.0 * kPi * std::pow(kR, 3);
   const double wt = std::sqrt(3.5 * law.k_t / m);
   const double w0 = std::sqrt(law.k_n / m);
-  const double tc = kPi / (w0 * std::sqrt(1 - law.damping_ratio * law.damping_ratio));
+  const double tc = kPi / (w0 * std::sqrt(1 - damping_ratio(law) * damping_ratio(law)));
   const double expected = vt * (1 - (1 - std::cos(wt * tc)) / 3.5);
   CHECK(r.contact_time == Approx(tc).epsilon(0.01));
   CHECK(r.vt == Approx(expected).epsilon(0.01));

@@ -32,7 +32,7 @@ struct Expected {
 };
 
 // What the scalar contact law (the one walls use) gives for pair (a, b) touching with geometry g.
-Expected scalar_law(const ContactLaw& law, double dt, const Grain& a, const Grain& b, const ContactGeometry& g,
+Expected scalar_law(const LawTerms& law, double dt, const Grain& a, const Grain& b, const ContactGeometry& g,
                     Vec3 spring, double damping) {
   Expected out;
   out.touching = true;
@@ -50,7 +50,7 @@ Expected scalar_law(const ContactLaw& law, double dt, const Grain& a, const Grai
 }
 
 // The same with the spheres' own geometry, sphere_sphere().
-Expected scalar_pair(const ContactLaw& law, double dt, const Grain& a, const Grain& b, Vec3 spring,
+Expected scalar_pair(const LawTerms& law, double dt, const Grain& a, const Grain& b, Vec3 spring,
                      double damping) {
   ContactGeometry g;
   if (!sphere_sphere(a.x, a.r, b.x, b.r, g)) return Expected{};
@@ -72,22 +72,21 @@ TEST_CASE("Pairs in lanes match the scalar contact law", "[dem]") {
   auto vec = [&](double scale) -> Vec3 { return Vec3(u(rng), u(rng), u(rng)) * scale; };
   const double r = 0.6e-3, dt = 5e-6;
 
-  ContactLaw base;
-  base.damping_ratio = damping_ratio_for_restitution(base.restitution);
-  ContactLaw clipped = base, frictionless = base, rough = base;
-  clipped.clip_attractive = true;
-  clipped.damping_ratio = 1.2;  // strong enough that the clip is reached
-  frictionless.friction = 0.0;
-  rough.friction = 2.0;
+  LawTerms base{ContactLaw{}};
+  LawTerms clipped = base, frictionless = base, rough = base;
+  clipped.floor = 0.0;  // the clipped law
+  clipped.zeta = 1.2;   // strong enough that the clip is reached
+  frictionless.mu = 0.0;
+  rough.mu = 2.0;
 
   int touching = 0, sliding = 0, sticking = 0, apart = 0, clipped_steps = 0;
   // Lane l of `lanes` against the scalar law's e (normal: the contact normal it used).
-  auto check = [&](const ContactLaw& law, const PairLanes& lanes, int l, const Expected& e, const Vec3& spring_before,
+  auto check = [&](const LawTerms& law, const PairLanes& lanes, int l, const Expected& e, const Vec3& spring_before,
                    const Vec3& normal) {
     // Scales: the elastic normal force (a clipped contact's force can round to zero on one
     // path and not the other), its lever arm, and the work it does over a step.
     const double f_scale = std::max(e.force.norm(), law.k_n * e.overlap);
-    clipped_steps += law.clip_attractive && std::abs(e.force.dot(normal)) <= 1e-12 * f_scale;
+    clipped_steps += law.floor == 0.0 && std::abs(e.force.dot(normal)) <= 1e-12 * f_scale;
     const double t_scale = f_scale * 2 * r, e_scale = f_scale * 1e-5;
     CHECK((get(lanes.force, l) - e.force).norm() <= 1e-12 * f_scale);
     CHECK((get(lanes.torque_i, l) - e.torque_i).norm() <= 1e-12 * t_scale);
@@ -99,7 +98,7 @@ TEST_CASE("Pairs in lanes match the scalar contact law", "[dem]") {
     CHECK(lanes.overlap[l] == Approx(e.overlap).epsilon(1e-12));
     CHECK(lanes.damping[l] == Approx(e.damping).epsilon(1e-14));
   };
-  for (const ContactLaw* law : {&base, &clipped, &frictionless, &rough}) {
+  for (const LawTerms* law : {&base, &clipped, &frictionless, &rough}) {
     for (int round = 0; round < 200; ++round) {
       PairLanes lanes;
       Grain a[kPairLanes], b[kPairLanes];
@@ -194,7 +193,6 @@ EnergyTotals collide_cloud(bool with_superquadric) {
   }
   ContactLaw law;
   law.restitution = 0.99;  // little damping: contacts open with their springs loaded (released energy 3 % of sliding)
-  law.damping_ratio = damping_ratio_for_restitution(law.restitution);
   WorldSettings ws;
   ws.gravity = Vec3::Zero();
   ws.dt = 5e-6;

@@ -18,7 +18,6 @@ namespace {
 ContactLaw law() {
   ContactLaw l;
   l.k_n = 600, l.k_t = 600 * 2.0 / 7.0, l.restitution = 0.75, l.friction = 0.5;
-  finalize(l);
   return l;
 }
 

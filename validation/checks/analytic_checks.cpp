@@ -27,7 +27,6 @@ constexpr double kR = 0.6e-3, kRho = 1600, kG = 9.81;
 ContactLaw law_with(double e, double mu = 0.7, bool clip = false) {
   ContactLaw law;
   law.k_n = 600, law.k_t = 600 * 2.0 / 7.0, law.restitution = e, law.friction = mu, law.clip_attractive = clip;
-  finalize(law);
   return law;
 }
 

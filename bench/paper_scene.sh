@@ -4,7 +4,7 @@
 # repository: the first STEPS steps after release (default 1000), while the bed is still packed
 # and the step is at its most expensive. 1 and 2 threads; prints particle-steps/s, the time per
 # phase, and what 0.9 s of simulated motion would take at this rate (an upper bound: the run gets
-# ~2x faster once the fill centrifuges, see validation/README.md).
+# ~2x faster once the fill centrifuges, see bench/README.md, "Where the time goes").
 #   BIN=path/to/drumroll bash bench/paper_scene.sh   # time another build
 #   THREADS=2 STEPS=600 bash bench/paper_scene.sh     # one thread count, fewer steps
 set -euo pipefail

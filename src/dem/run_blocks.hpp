@@ -1,5 +1,5 @@
 #pragma once
-// Work sharing for the pair pass's runs of slabs (pair_contacts.cpp): each thread owns a block of
+// Work sharing for the contact pass's runs of slabs (slab_schedule.hpp): each thread owns a block of
 // consecutive runs and takes them from the front, in order (its grains stay in its core's cache);
 // a thread whose block is empty takes the other blocks' runs from their backs. The blocks are
 // sized on the runs' costs at the last step, so taking from others is only the remainder that a

@@ -566,4 +566,16 @@ SqResult superquadric_triangle(const SqBody& a, const Vec3& p0, const Vec3& p1, 
   return SqResult::Touching;
 }
 
+SuperquadricWarmStart warm_start_seen_from_other_grain(SuperquadricWarmStart w, const Vec3& xi, const Quat& qi,
+                                                       const Vec3& xj, const Quat& qj) {
+  if (!w.valid) return w;
+  const Vec3 X = xj + qj * w.midway_body;
+  w.midway_body = qi.conjugate() * (X - xi);
+  w.lambda = 1.0 / w.lambda;
+  const Vec3 plane = -(qj * w.plane_body.cast<double>());
+  w.plane_body = (qi.conjugate() * plane).cast<float>();
+  w.normal_body.setZero();
+  return w;
+}
+
 }  // namespace drumroll::dem

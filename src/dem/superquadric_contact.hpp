@@ -77,6 +77,14 @@ struct SuperquadricWarmStart {
   float carried_motion = 0;
 };
 
+// A pair's warm start after a neighbour-list rebuild swapped which of its grains has the lower
+// index (the grains were re-sorted): the midway point and the separating direction move from the
+// other grain's body frame into the new lower-index grain's (i), the direction reversed; a
+// carried contact normal is dropped (the next step solves the pair). xi, qi, xj, qj: the grains'
+// centres and orientations now.
+SuperquadricWarmStart warm_start_seen_from_other_grain(SuperquadricWarmStart w, const Vec3& xi, const Quat& qi,
+                                                       const Vec3& xj, const Quat& qj);
+
 // One grain's motion over a step: centre, its velocity and angular velocity over the step (the
 // drift's v(n+1/2) and the rotation's omega), bounding radius.
 struct StepMotion {

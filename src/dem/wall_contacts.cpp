@@ -1,5 +1,5 @@
 // Particle-wall contacts: candidate lists (rebuilt with the neighbour list) and one grain's wall
-// contacts. The contact pass (pair_contacts.cpp) evaluates these for each range of grains right
+// contacts. The contact pass (contact_pass.cpp) evaluates these for each range of grains right
 // after the range's pairs, while the range's grains are still in cache (the grains touching a
 // wall are scattered through the grain order), and sums the walls' loads per range in a fixed
 // order, so they are independent of the thread count.

@@ -87,7 +87,8 @@ void World::step() {
     ScopedTimer t(profile_.neighbors);
     if (contacts_stale(max_speed)) rebuild_contacts();
   }
-  compute_forces(dt);  // contacts at x(n+1) with v(n+1/2); losses of the step into the ledger
+  compute_forces(dt);  // contacts at x(n+1) with v(n+1/2); losses of the step into the ledger:
+                       // prepare_contact_pass, contact_pass, sum_wall_loads
   {
     ScopedTimer t(profile_.integrate);
     kick(particles_, dt);  // v(n+1)
@@ -97,12 +98,17 @@ void World::step() {
 }
 
 // The wall contacts are evaluated inside the contact pass, range by range: their phase in the
-// profile is their threads' time over the threads, the pair phase the rest of the pass.
+// profile is their threads' time over the threads and the sum of their loads, the pair phase the
+// rest of the pass.
 void World::compute_forces(double dt_history) {
   const double start = omp_get_wtime();
-  const double wall_share = compute_contacts(dt_history);
-  profile_.wall_contacts += wall_share;
-  profile_.pair_contacts += omp_get_wtime() - start - wall_share;
+  prepare_contact_pass();
+  const double wall_share = contact_pass(dt_history);
+  const double sum_start = omp_get_wtime();
+  sum_wall_loads();
+  const double sum_time = omp_get_wtime() - sum_start;
+  profile_.wall_contacts += wall_share + sum_time;
+  profile_.pair_contacts += sum_start - start - wall_share;
 }
 
 void World::advance_walls() {
@@ -204,18 +210,8 @@ void World::rebuild_contacts() {
       if (a > b) pair_history_[k].xi = -pair_history_[k].xi;  // seen from the other grain
       pair_active_[k] = activity_of(pair_history_[k]);
       if (!has_superquadrics_) continue;
-      SuperquadricWarmStart w = carry_warm ? old_warm[ko] : SuperquadricWarmStart{};
-      if (a > b && w.valid) {
-        // The midway point was kept in the other grain's frame (now j): move it into i's.
-        const Vec3 X = x[j] + q[j] * w.midway_body;
-        w.midway_body = q[i].conjugate() * (X - x[i]);
-        w.lambda = 1.0 / w.lambda;
-        // The separating direction, likewise, and reversed: it points into the lower-index grain.
-        const Vec3 plane = -(q[j] * w.plane_body.cast<double>());
-        w.plane_body = (q[i].conjugate() * plane).cast<float>();
-        w.normal_body.setZero();  // nothing to carry: the next step solves the pair
-      }
-      pair_warm_[k] = w;
+      const SuperquadricWarmStart w = carry_warm ? old_warm[ko] : SuperquadricWarmStart{};
+      pair_warm_[k] = a > b ? warm_start_seen_from_other_grain(w, x[i], q[i], x[j], q[j]) : w;
     }
   }
   build_wall_candidates(old_of_new);

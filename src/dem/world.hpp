@@ -15,7 +15,7 @@
 #include "dem/pair_lanes.hpp"
 #include "dem/particles.hpp"
 #include "dem/profile.hpp"
-#include "dem/run_blocks.hpp"
+#include "dem/slab_schedule.hpp"
 #include "dem/superquadric_contact.hpp"
 #include "dem/wall.hpp"
 
@@ -108,14 +108,19 @@ class World {
   void rebuild_contacts();
   void sort_particles_spatially(std::vector<std::int32_t>& old_of_new);
   void build_wall_candidates(const std::vector<std::int32_t>& old_of_new);
-  // Particle-particle and particle-wall contacts (pair_contacts.cpp); returns the wall contacts'
-  // share of the time (their thread time over the threads), for the profile.
-  double compute_contacts(double dt_history);
+  // The contact pass's stages (contact_pass.cpp), in order: forces reset to gravity and the
+  // super-quadrics' bodies and motion records prepared; every range of grains' pairs, then its
+  // wall contacts, on the slab schedule (returns the wall contacts' share of the time, their
+  // thread time over the threads, for the profile); the walls' loads summed.
+  void prepare_contact_pass();
+  double contact_pass(double dt_history);
+  void sum_wall_loads();
+  friend class ContactPass;
   // Grain i's wall contacts, added to its f and torque and, per wall, to the loads at
   // wall_force and wall_torque (one entry per wall).
   void wall_contacts_of(std::size_t i, double dt_history, Vec3& f, Vec3& torque, Vec3* wall_force,
                         Vec3* wall_torque);
-  void compute_forces(double dt_history);
+  void compute_forces(double dt_history);  // the three stages above, timed into the profile
   void mark_active_pairs();  // pair_active_ from pair_history_, after a restore (a rebuild sets it as it carries histories over)
 
   Particles particles_;
@@ -149,10 +154,7 @@ class World {
     const ParticleState& s = particles_.state;
     return {s.v[i], s.omega[i], s.x[i], s.v_end[i], s.omega_end[i], particles_.props.inv_mass[i]};
   }
-  // Per run of slabs and phase of the pair pass, the time its evaluation took (smoothed over
-  // steps), and scratch for their running sums: what the threads' shares are balanced on.
-  std::vector<double> run_seconds_[2], run_cost_prefix_[2];
-  RunBlocks run_blocks_[2];
+  SlabSchedule schedule_;  // the contact pass's runs of slabs and the threads' shares of them
   // Per run and phase, then per wall: the loads its grains put on the walls (scratch).
   std::vector<Vec3> wall_slot_force_, wall_slot_torque_;
   bool has_superquadrics_ = false;

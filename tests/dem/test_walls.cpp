@@ -137,7 +137,7 @@ TEST_CASE("walls report the force and torque their contacts put on them", "[dem]
 }
 
 // The contact pass evaluates the wall contacts range by range of the grain order and sums each
-// range's loads on the walls in its own slot (pair_contacts.cpp). Whatever a wall pushes on the
+// range's loads on the walls in its own slot (contact_pass.cpp). Whatever a wall pushes on the
 // grains must come back on the wall, over every slot: pair forces cancel, so with no gravity the
 // grains' summed force is the walls' negated, and the grains' moment about the origin is the
 // walls' negated (each wall's torque is about its torque_reference). Spheres and super-quadrics,

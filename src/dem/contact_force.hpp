@@ -23,9 +23,11 @@ struct ContactResult {
 inline ContactResult contact_force(const LawTerms& law, const ContactGeometry& g,
                                    const Vec3& v_half, const Vec3& v_end, double damping, double dt,
                                    Vec3& xi) {
-  const LawResult r = contact_law(law, g.normal.data(), g.overlap, v_half.data(), v_end.data(), damping, dt, xi.data());
+  const Vec3& n = g.normal;
+  const LawResult r = contact_law(law, n[0], n[1], n[2], g.overlap, v_half[0], v_half[1], v_half[2], v_end[0], v_end[1],
+                                  v_end[2], damping, dt, xi[0], xi[1], xi[2]);
   ContactResult out;
-  out.force = Vec3(r.f[0], r.f[1], r.f[2]);
+  out.force = Vec3(r.fx, r.fy, r.fz);
   out.e_normal = r.e_normal, out.e_tangential = r.e_tangential, out.e_sliding = r.e_sliding;
   return out;
 }

@@ -44,7 +44,7 @@ inline double normal_damping(const LawTerms& c, double m_eff) { return 2.0 * c.z
 // What one contact does over a step: the force on i (the partner receives its opposite) and the
 // step's losses.
 struct LawResult {
-  double f[3];
+  double fx, fy, fz;
   double e_normal, e_tangential, e_sliding;  // [J]
 };
 
@@ -52,13 +52,14 @@ struct LawResult {
 // material point over the partner's at t(n+1/2) (integrates the spring) and predicted at t(n+1)
 // (drives the dashpots; contact_force.hpp says why) [m/s]; c_n: C_n [N s/m]; s: the tangential
 // spring displacement, updated in place [m].
-inline LawResult contact_law(const LawTerms& c, const double n[3], double overlap, const double h[3],
-                             const double e[3], double c_n, double dt, double s[3]) {
+inline LawResult contact_law(const LawTerms& c, double nx, double ny, double nz, double overlap, double hx,
+                             double hy, double hz, double ex, double ey, double ez, double c_n, double dt,
+                             double& sx, double& sy, double& sz) {
   // Normal: the dashpot on the predicted normal velocity, floored for the clipped law.
-  const double vn_end = e[0] * n[0] + e[1] * n[1] + e[2] * n[2];
-  const double vn_half = h[0] * n[0] + h[1] * n[1] + h[2] * n[2];
-  const double vth_x = h[0] - vn_half * n[0], vth_y = h[1] - vn_half * n[1], vth_z = h[2] - vn_half * n[2];
-  const double vte_x = e[0] - vn_end * n[0], vte_y = e[1] - vn_end * n[1], vte_z = e[2] - vn_end * n[2];
+  const double vn_end = ex * nx + ey * ny + ez * nz;
+  const double vn_half = hx * nx + hy * ny + hz * nz;
+  const double vth_x = hx - vn_half * nx, vth_y = hy - vn_half * ny, vth_z = hz - vn_half * nz;
+  const double vte_x = ex - vn_end * nx, vte_y = ey - vn_end * ny, vte_z = ez - vn_end * nz;
   const double elastic = c.k_n * overlap;
   double dashpot = -c_n * vn_end;
   if (elastic + dashpot < c.floor) dashpot = -elastic;
@@ -67,10 +68,9 @@ inline LawResult contact_law(const LawTerms& c, const double n[3], double overla
   // The spring rotated into the tangent plane: it loses its normal part and keeps its length.
   // The normal turns little in one step, so the share r lost is tiny and the rescale
   // 1/sqrt(1 - r) ~ 1 + r/2 + 3r^2/8 is exact to round-off; otherwise take the square root.
-  double sx = s[0], sy = s[1], sz = s[2];
   const double before = sx * sx + sy * sy + sz * sz;
-  const double along = sx * n[0] + sy * n[1] + sz * n[2];
-  sx -= along * n[0], sy -= along * n[1], sz -= along * n[2];
+  const double along = sx * nx + sy * ny + sz * nz;
+  sx -= along * nx, sy -= along * ny, sz -= along * nz;
   const double r = before > 0.0 ? along * along / before : 0.0;
   const double rescale = r < 1e-5 ? 1.0 + r * (0.5 + 0.375 * r) : (r < 1.0 ? 1.0 / std::sqrt(r < 1.0 ? 1.0 - r : 1.0) : 1.0);
   sx *= rescale, sy *= rescale, sz *= rescale;
@@ -94,8 +94,7 @@ inline LawResult contact_law(const LawTerms& c, const double n[3], double overla
   out.e_sliding = sliding ? -(ftx * vte_x + fty * vte_y + ftz * vte_z) * dt - out.e_tangential -
                                 (0.5 * c.k_t * (sx * sx + sy * sy + sz * sz) - stored_before)
                           : 0.0;
-  out.f[0] = fn * n[0] + ftx, out.f[1] = fn * n[1] + fty, out.f[2] = fn * n[2] + ftz;
-  s[0] = sx, s[1] = sy, s[2] = sz;
+  out.fx = fn * nx + ftx, out.fy = fn * ny + fty, out.fz = fn * nz + ftz;
   return out;
 }
 

@@ -55,7 +55,9 @@ struct PairLanes {
 // are counted (contact_force's dt). kSpheres: the geometry from the centres and radii, else
 // given.
 template <bool kSpheres>
-inline void solve_pairs(const LawTerms& c, double dt, PairLanes& p) {
+inline void solve_pairs(const LawTerms& law, double dt, PairLanes& p) {
+  // A copy: the lanes' stores could alias a referenced law, which would stop the vectoriser.
+  const LawTerms c = law;
 #pragma omp simd
   for (int l = 0; l < PairLanes::W; ++l) {
     // A lane that does not touch still runs the arithmetic (on a safe geometry); its results
@@ -92,10 +94,9 @@ inline void solve_pairs(const LawTerms& c, double dt, PairLanes& p) {
 
     // C_n once per contact, then the law.
     const double c_n = p.damping[l] == 0.0 ? normal_damping(c, 1.0 / (p.inv_mi[l] + p.inv_mj[l])) : p.damping[l];
-    const double n[3] = {nx, ny, nz}, h[3] = {hx, hy, hz}, e[3] = {ex, ey, ez};
-    double sp[3] = {p.spring[0][l], p.spring[1][l], p.spring[2][l]};
-    const LawResult r = contact_law(c, n, overlap, h, e, c_n, dt, sp);
-    const double fx = r.f[0], fy = r.f[1], fz = r.f[2];
+    double sx = p.spring[0][l], sy = p.spring[1][l], sz = p.spring[2][l];
+    const LawResult r = contact_law(c, nx, ny, nz, overlap, hx, hy, hz, ex, ey, ez, c_n, dt, sx, sy, sz);
+    const double fx = r.fx, fy = r.fy, fz = r.fz;
     p.touching[l] = touching;
     p.force[0][l] = fx, p.force[1][l] = fy, p.force[2][l] = fz;
     p.torque_i[0][l] = aiy * fz - aiz * fy, p.torque_i[1][l] = aiz * fx - aix * fz, p.torque_i[2][l] = aix * fy - aiy * fx;
@@ -103,7 +104,7 @@ inline void solve_pairs(const LawTerms& c, double dt, PairLanes& p) {
     p.e_normal[l] = r.e_normal, p.e_tangential[l] = r.e_tangential, p.e_sliding[l] = r.e_sliding;
     p.overlap[l] = overlap;
     p.damping[l] = c_n;
-    p.spring[0][l] = sp[0], p.spring[1][l] = sp[1], p.spring[2][l] = sp[2];
+    p.spring[0][l] = sx, p.spring[1][l] = sy, p.spring[2][l] = sz;
   }
 }
 

@@ -4,7 +4,7 @@
 set -euo pipefail
 packages=(
   cmake g++ make pkg-config
-  libeigen3-dev libhdf5-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev catch2
+  libeigen3-dev libhdf5-dev zlib1g-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev catch2
   libbullet-dev            # provides bullet-float64.pc: double-precision Bullet
   openmpi-bin libopenmpi-dev   # sweeps over MPI ranks (mpirun)
   python3-h5py python3-matplotlib python3-numpy   # validation plots (run with /usr/bin/python3)

@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <iostream>
 
+#include "io/durable_file.hpp"
+#include "restart/build_id.hpp"
 #include "restart/state_archive.hpp"
 #include "run/run.hpp"
 #include "scenario/input_error.hpp"
@@ -28,10 +30,11 @@ std::vector<drumroll::Override> parse_overrides(const std::vector<std::string>& 
 int main(int argc, char** argv) {
   CLI::App app{"drumroll: DEM solver for tumbling granular-flow dampers"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("drumroll ") + DRUMROLL_VERSION + "\nbuild: " + drumroll::build_identity());
   std::string scenario, out_dir, resume_dir;
   std::vector<std::string> sets;
   int threads = 0;
-  bool profile = false, quiet = false;
+  bool profile = false, quiet = false, accept_other_build = false;
 
   CLI::App* run = app.add_subcommand("run", "run a scenario");
   run->add_option("scenario", scenario, "scenario file (TOML)")->required();
@@ -43,6 +46,9 @@ int main(int argc, char** argv) {
   run->add_option("--resume", resume_dir,
                   "continue the run in this folder from its checkpoint.h5 (same scenario and --set; "
                   "simulation.t_end and [output] may change)");
+  run->add_flag("--accept-other-build", accept_other_build,
+                "with --resume: continue a checkpoint written by another build (warns: the result may then "
+                "differ from an uninterrupted run)");
 
   CLI::App* check = app.add_subcommand("check", "validate a scenario without running it");
   check->add_option("scenario", scenario, "scenario file (TOML)")->required();
@@ -83,7 +89,7 @@ int main(int argc, char** argv) {
     }
     drumroll::RunOptions opt;
     opt.out_dir = out_dir, opt.threads = threads, opt.profile = profile, opt.quiet = quiet;
-    opt.resume_dir = resume_dir;
+    opt.resume_dir = resume_dir, opt.accept_other_build = accept_other_build;
     if (!resume_dir.empty() && !out_dir.empty() &&
         std::filesystem::weakly_canonical(resume_dir) != std::filesystem::weakly_canonical(out_dir))
       throw drumroll::InputError("--resume " + resume_dir + " --out " + out_dir +
@@ -95,6 +101,9 @@ int main(int argc, char** argv) {
   } catch (const drumroll::restart::CheckpointError& e) {
     std::cerr << "drumroll: error: " << e.what() << "\n";
     return 2;
+  } catch (const drumroll::io::WriteError& e) {
+    std::cerr << "drumroll: error: " << e.what() << "\n";
+    return 4;  // an output could not be written (full disk, quota, file size limit)
   } catch (const std::exception& e) {
     std::cerr << "drumroll: error: " << e.what() << "\n";
     return 1;

@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
+
+#include "io/durable_file.hpp"
 
 namespace drumroll::coupling {
 
@@ -61,16 +62,16 @@ void ContainerLog::watch_rocking(double t, double x) {
 }
 
 void ContainerLog::write_kinematics_csv(const std::string& path) const {
-  std::ofstream o(path);
-  o << "t,vx,vy,omega\n";
+  std::string o = "t,vx,vy,omega\n";
   char line[160];
   auto rows = csv_;
   // The trace always reaches the end of the run, so it can replay all of it.
   if (rows.empty() || last_t_ > rows.back()[0] + 1e-9) rows.push_back({last_t_, last_.vx, last_.vy, last_.omega});
   for (const auto& r : rows) {
     std::snprintf(line, sizeof line, "%.9f,%.9g,%.9g,%.9g\n", r[0], r[1], r[2], r[3]);
-    o << line;
+    o += line;
   }
+  io::write_file_atomically(path, o);
 }
 
 namespace {

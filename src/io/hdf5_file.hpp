@@ -1,11 +1,21 @@
 #pragma once
-// Thin RAII layer over the HDF5 C API: files, groups, fixed and appendable datasets.
+// Thin RAII layer over the HDF5 C API: files, groups, fixed and appendable datasets. Every
+// failing call throws std::runtime_error saying what failed and why (the operating system's
+// reason, e.g. "No space left on device", taken from HDF5's error stack); HDF5's own printing of
+// its error stack is switched off process-wide, so a failure is reported once, by the caller.
 #include <hdf5.h>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
 namespace drumroll::io {
+
+// Switches HDF5's automatic error printing and its exit-time clean-up off (once per process;
+// every file function below calls it). Without the clean-up a file whose close failed (a full
+// disk) is left as the last flush wrote it, instead of HDF5 retrying the close at exit and
+// printing "infinite loop closing library"; every file is closed explicitly before that.
+void init_hdf5();
 
 class H5Handle {
  public:
@@ -17,7 +27,9 @@ class H5Handle {
   H5Handle(const H5Handle&) = delete;
   H5Handle& operator=(const H5Handle&) = delete;
   ~H5Handle() { reset(); }
-  void reset();
+  void reset();  // closes, ignoring a failure (destructors and error paths)
+  // Closes, throwing std::runtime_error if HDF5 fails to (for a file: its last writes failed).
+  void close(const std::string& what);
   hid_t get() const { return id_; }
   bool valid() const { return id_ >= 0; }
 
@@ -43,8 +55,13 @@ std::vector<double> read_doubles(hid_t loc, const std::string& name, std::size_t
                                  std::size_t& cols);
 void write_attribute(hid_t loc, const std::string& name, double value);
 void write_attribute(hid_t loc, const std::string& name, const std::string& value);
+void write_int_attribute(hid_t loc, const std::string& name, std::int64_t value);
 double read_attribute_double(hid_t loc, const std::string& name);
 std::string read_attribute_string(hid_t loc, const std::string& name);
+std::int64_t read_int_attribute(hid_t loc, const std::string& name);
+bool has_attribute(hid_t loc, const std::string& name);
+// Writes the file's buffers to the operating system (H5Fflush); throws on failure.
+void flush_file(hid_t file, const std::string& what);
 
 // A 1-D dataset of doubles that grows by appending (chunked, unlimited).
 class AppendableSeries {

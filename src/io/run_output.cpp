@@ -2,7 +2,7 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
+#include <sstream>
 
 namespace drumroll::io {
 
@@ -28,7 +28,6 @@ std::vector<double> AppendableTable::column(std::size_t c) const {
 
 void AppendableTable::append(const std::vector<double>& row) {
   for (std::size_t c = 0; c < columns_.size(); ++c) buffer_[c].push_back(c < row.size() ? row[c] : 0.0);
-  if (buffer_[0].size() >= 4096) flush();
 }
 
 void AppendableTable::flush() {
@@ -41,11 +40,29 @@ void AppendableTable::flush() {
 RunOutput::RunOutput(const std::string& dir, const std::vector<std::string>& series_columns,
                      const std::map<std::string, std::string>& attributes)
     : dir_(dir) {
-  fs::create_directories(dir);
-  file_ = create_file(h5_path());
-  for (const auto& [k, v] : attributes) write_attribute(file_.get(), k, v);
-  series_ = std::make_unique<AppendableTable>(file_.get(), "series", series_columns);
-  create_group(file_.get(), "snapshots");
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw WriteError(dir + ": cannot create the output folder: " + ec.message());
+  guarded([&] {
+    file_ = create_file(h5_path());
+    for (const auto& [k, v] : attributes) write_attribute(file_.get(), k, v);
+    series_ = std::make_unique<AppendableTable>(file_.get(), "series", series_columns);
+    create_group(file_.get(), "snapshots");
+    flush_file(file_.get(), "flush");
+  });
+}
+
+void RunOutput::guarded(const std::function<void()>& write) {
+  if (failed_) throw WriteError(h5_path() + ": not written after an earlier write error");
+  try {
+    write();
+  } catch (const WriteError&) {
+    failed_ = true;
+    throw;
+  } catch (const std::exception& e) {
+    failed_ = true;
+    throw WriteError(h5_path() + ": cannot write the results (" + e.what() + ")");
+  }
 }
 
 namespace {
@@ -75,20 +92,29 @@ RunOutput::RunOutput(const std::string& dir, const std::vector<std::string>& ser
            "is built from the checkpoint's copy of the time series (snapshots before the resume are lost)";
     std::error_code ignored;
     fs::rename(h5_path(), h5_path() + ".damaged", ignored);
-    file_ = create_file(h5_path());
-    for (const auto& [k, v] : attributes) write_attribute(file_.get(), k, v);
-    series_ = std::make_unique<AppendableTable>(file_.get(), "series", series_columns);
-    for (std::size_t r = 0; r < rows_of("series"); ++r) {
-      std::vector<double> row;
-      for (const auto& c : series_columns) row.push_back(resume.real_array(table_key("series", c)).at(r));
-      series_->append(row);
-    }
-    create_group(file_.get(), "snapshots");
+    guarded([&] {
+      file_ = create_file(h5_path());
+      for (const auto& [k, v] : attributes) write_attribute(file_.get(), k, v);
+      series_ = std::make_unique<AppendableTable>(file_.get(), "series", series_columns);
+      for (std::size_t r = 0; r < rows_of("series"); ++r) {
+        std::vector<double> row;
+        for (const auto& c : series_columns) row.push_back(resume.real_array(table_key("series", c)).at(r));
+        series_->append(row);
+      }
+      create_group(file_.get(), "snapshots");
+    });
     rebuilt_ = true;
   }
 }
 
-RunOutput::~RunOutput() { close(); }
+RunOutput::~RunOutput() {
+  // Reached without close() only when the run is already ending on an error, which is the one
+  // to report: a second failure here is dropped (a destructor must not throw).
+  try {
+    if (!failed_) close();
+  } catch (...) {
+  }
+}
 
 void RunOutput::reopen_snapshots(int keep) {
   if (exists(file_.get(), "/final")) H5Ldelete(file_.get(), "/final", H5P_DEFAULT);
@@ -113,31 +139,35 @@ void RunOutput::reopen_snapshots(int keep) {
 
 void RunOutput::save_state(restart::StateArchive& a) {
   flush();
-  std::vector<AppendableTable*> all = {series_.get()};
-  for (auto& t : tables_) all.push_back(t.get());
-  for (AppendableTable* t : all) {
-    a.put_int("output." + t->name() + ".rows", static_cast<std::int64_t>(t->rows()));
-    for (std::size_t c = 0; c < t->columns().size(); ++c) a.put(table_key(t->name(), t->columns()[c]), t->column(c));
-  }
-  a.put_int("output.snapshots", snapshots_);
+  guarded([&] {
+    std::vector<AppendableTable*> all = {series_.get()};
+    for (auto& t : tables_) all.push_back(t.get());
+    for (AppendableTable* t : all) {
+      a.put_int("output." + t->name() + ".rows", static_cast<std::int64_t>(t->rows()));
+      for (std::size_t c = 0; c < t->columns().size(); ++c) a.put(table_key(t->name(), t->columns()[c]), t->column(c));
+    }
+    a.put_int("output.snapshots", snapshots_);
+  });
 }
 
 AppendableTable& RunOutput::add_table(const std::string& group, const std::vector<std::string>& columns) {
-  if (!resume_) {
+  guarded([&] {
+    if (!resume_) {
+      tables_.push_back(std::make_unique<AppendableTable>(file_.get(), group, columns));
+      return;
+    }
+    const auto rows = static_cast<std::size_t>(resume_->integer("output." + group + ".rows"));
+    if (!rebuilt_) {
+      tables_.push_back(std::make_unique<AppendableTable>(file_.get(), group, columns, rows));
+      return;
+    }
     tables_.push_back(std::make_unique<AppendableTable>(file_.get(), group, columns));
-    return *tables_.back();
-  }
-  const auto rows = static_cast<std::size_t>(resume_->integer("output." + group + ".rows"));
-  if (!rebuilt_) {
-    tables_.push_back(std::make_unique<AppendableTable>(file_.get(), group, columns, rows));
-    return *tables_.back();
-  }
-  tables_.push_back(std::make_unique<AppendableTable>(file_.get(), group, columns));
-  for (std::size_t r = 0; r < rows; ++r) {
-    std::vector<double> row;
-    for (const auto& c : columns) row.push_back(resume_->real_array(table_key(group, c)).at(r));
-    tables_.back()->append(row);
-  }
+    for (std::size_t r = 0; r < rows; ++r) {
+      std::vector<double> row;
+      for (const auto& c : columns) row.push_back(resume_->real_array(table_key(group, c)).at(r));
+      tables_.back()->append(row);
+    }
+  });
   return *tables_.back();
 }
 
@@ -175,20 +205,28 @@ void RunOutput::write_particles(hid_t g, const dem::Particles& p, const Particle
 
 void RunOutput::write_snapshot(double t, const dem::Particles& p, const ParticleFields& fields) {
   char name[32];
-  std::snprintf(name, sizeof name, "/snapshots/%06d", snapshots_++);
-  H5Handle g = create_group(file_.get(), name);
-  write_attribute(g.get(), "time", t);
-  write_particles(g.get(), p, fields);
+  std::snprintf(name, sizeof name, "/snapshots/%06d", snapshots_);
+  guarded([&] {
+    H5Handle g = create_group(file_.get(), name);
+    write_attribute(g.get(), "time", t);
+    write_particles(g.get(), p, fields);
+    g.close(std::string("close group ") + name);
+  });
+  ++snapshots_;
   grids_.push_back({name, t, p.size()});
   flush();
   write_xdmf();
 }
 
 void RunOutput::write_final(double t, const dem::Particles& p, const ParticleFields& fields) {
-  if (exists(file_.get(), "/final")) H5Ldelete(file_.get(), "/final", H5P_DEFAULT);
-  H5Handle g = create_group(file_.get(), "/final");
-  write_attribute(g.get(), "time", t);
-  write_particles(g.get(), p, fields);
+  guarded([&] {
+    if (exists(file_.get(), "/final") && H5Ldelete(file_.get(), "/final", H5P_DEFAULT) < 0)
+      throw std::runtime_error("HDF5: delete /final failed");
+    H5Handle g = create_group(file_.get(), "/final");
+    write_attribute(g.get(), "time", t);
+    write_particles(g.get(), p, fields);
+    g.close("close group /final");
+  });
   final_ = Grid{"/final", t, p.size()};
   flush();
   write_xdmf();
@@ -196,22 +234,38 @@ void RunOutput::write_final(double t, const dem::Particles& p, const ParticleFie
 
 void RunOutput::flush() {
   if (!file_.valid()) return;
-  series_->flush();
-  for (auto& t : tables_) t->flush();
-  H5Fflush(file_.get(), H5F_SCOPE_GLOBAL);
+  guarded([&] {
+    series_->flush();
+    for (auto& t : tables_) t->flush();
+    flush_file(file_.get(), "flush");
+  });
+  last_flush_ = std::chrono::steady_clock::now();
+}
+
+void RunOutput::flush_if_due() {
+  if (std::chrono::duration<double>(std::chrono::steady_clock::now() - last_flush_).count() >= flush_seconds_) {
+    flush();
+    return;
+  }
+  // A full buffer goes to HDF5 (which passes it on to the file at the next flush).
+  if (series_ && series_->full()) guarded([&] { series_->flush(); });
+  for (auto& t : tables_)
+    if (t->full()) guarded([&] { t->flush(); });
 }
 
 void RunOutput::close() {
   if (!file_.valid()) return;
   flush();
-  tables_.clear();
-  series_.reset();
-  file_.reset();
+  guarded([&] {
+    // Datasets and groups first: a file closes only when nothing in it is open.
+    tables_.clear();
+    series_.reset();
+    file_.close("close");
+  });
 }
 
 void RunOutput::write_xdmf() const {
-  const std::string tmp = dir_ + "/run.xdmf.tmp";
-  std::ofstream o(tmp);
+  std::ostringstream o;
   o.precision(17);  // times of snapshots microseconds apart, late in a long run, stay distinct
   o << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
     << "  <Grid Name=\"snapshots\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
@@ -248,8 +302,7 @@ void RunOutput::write_xdmf() const {
     o << "   </Grid>\n";
   }
   o << "  </Grid>\n </Domain>\n</Xdmf>\n";
-  o.close();
-  fs::rename(tmp, dir_ + "/run.xdmf");
+  write_file_atomically(dir_ + "/run.xdmf", o.str());
 }
 
 }  // namespace drumroll::io

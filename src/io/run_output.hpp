@@ -1,8 +1,14 @@
 #pragma once
 // Everything a run writes into its output folder, as the run goes:
-//   run.h5   /series/* (sampled every series_every, flushed regularly), /snapshots/NNNNNN/*,
-//            /final/*, and any extra appendable groups (e.g. /container at full resolution);
-//   run.xdmf so ParaView opens the snapshots directly (rewritten after each snapshot).
+//   run.h5   /series/* (sampled every series_every), /snapshots/NNNNNN/*, /final/*, and any
+//            extra appendable groups (e.g. /container at full resolution); flushed to the
+//            operating system at every snapshot and checkpoint and at least every few wall
+//            seconds, so a killed run loses at most those seconds of series;
+//   run.xdmf so ParaView opens the snapshots directly (rewritten atomically after each snapshot).
+// A failed write (full disk, file size limit) throws io::WriteError naming run.h5 (or run.xdmf)
+// and the reason; the file then holds what its last flush wrote, and nothing more is written.
+#include <chrono>
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -10,6 +16,7 @@
 #include <vector>
 
 #include "dem/particles.hpp"
+#include "io/durable_file.hpp"
 #include "io/hdf5_file.hpp"
 #include "restart/state_archive.hpp"
 
@@ -25,7 +32,10 @@ class AppendableTable {
   AppendableTable(hid_t file, const std::string& group, const std::vector<std::string>& columns);
   // Reopens the table of a resumed run, cut back to its first `rows` rows.
   AppendableTable(hid_t file, const std::string& group, const std::vector<std::string>& columns, std::size_t rows);
+  // Buffers a row; RunOutput writes the buffers (flush_if_due, flush), so that every write to
+  // run.h5 goes through its error handling.
   void append(const std::vector<double>& row);
+  bool full() const { return !buffer_.empty() && buffer_[0].size() >= 4096; }
   void flush();  // writes buffered rows to the file
   const std::vector<std::string>& columns() const { return columns_; }
   const std::string& name() const { return name_; }
@@ -51,7 +61,7 @@ class RunOutput {
   RunOutput(const std::string& dir, const std::vector<std::string>& series_columns,
             const std::map<std::string, std::string>& attributes, const restart::StateArchive& resume,
             std::string& note);
-  ~RunOutput();
+  ~RunOutput();  // closes run.h5 if close() was not called, ignoring errors (never throws)
 
   // Flushes, then records the tables (their contents: a copy for the rebuild) and snapshot count.
   void save_state(restart::StateArchive& a);
@@ -61,6 +71,11 @@ class RunOutput {
   void write_snapshot(double t, const dem::Particles& p, const ParticleFields& fields);
   void write_final(double t, const dem::Particles& p, const ParticleFields& fields);
   void flush();
+  // Flushes when the last flush is `flush_seconds` of wall time old or a table's buffer is
+  // full; cheap to call every step.
+  void flush_if_due();
+  void set_flush_seconds(double seconds) { flush_seconds_ = seconds; }
+  // Flushes and closes run.h5, every HDF5 call checked.
   void close();
 
   const std::string& dir() const { return dir_; }
@@ -70,6 +85,9 @@ class RunOutput {
   void write_particles(hid_t group, const dem::Particles& p, const ParticleFields& fields);
   void write_xdmf() const;
   void reopen_snapshots(int keep);
+  // Runs a write, turning an HDF5 failure into a WriteError naming run.h5; after one failure
+  // run.h5 is not written again.
+  void guarded(const std::function<void()>& write);
 
   std::string dir_;
   const restart::StateArchive* resume_ = nullptr;
@@ -85,6 +103,9 @@ class RunOutput {
   std::vector<Grid> grids_;
   std::optional<Grid> final_;
   int snapshots_ = 0;
+  bool failed_ = false;
+  double flush_seconds_ = 5.0;
+  std::chrono::steady_clock::time_point last_flush_ = std::chrono::steady_clock::now();
 };
 
 }  // namespace drumroll::io

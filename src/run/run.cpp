@@ -10,7 +10,9 @@
 #include <sstream>
 
 #include "coupling/motion_factory.hpp"
+#include "io/durable_file.hpp"
 #include "io/run_output.hpp"
+#include "restart/build_id.hpp"
 #include "restart/checkpoint_file.hpp"
 #include "run/progress.hpp"
 #include "run/scene.hpp"
@@ -87,7 +89,9 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
     result.out_dir = options.resume_dir;
     const std::string path = restart::checkpoint_path(options.resume_dir);
     resume = restart::read_checkpoint(path);
-    restart::check_compatible(resume->header, path, DRUMROLL_VERSION, s.state_keys);
+    const std::string warning =
+        restart::check_compatible(resume->header, path, DRUMROLL_VERSION, s.state_keys, options.accept_other_build);
+    if (!warning.empty()) log << "drumroll: warning: " << warning << "\n";
     if (s.container.frozen_fill)
       throw restart::CheckpointError(s.file + ": container.frozen_fill runs are checks of a few seconds and cannot be resumed");
   } else {
@@ -119,11 +123,12 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
 
   const auto columns = series_columns(motion != nullptr);
   const std::map<std::string, std::string> attributes = {
-      {"scenario", s.name}, {"scenario_file", s.file}, {"drumroll_version", DRUMROLL_VERSION}};
+      {"scenario", s.name}, {"scenario_file", s.file}, {"drumroll_version", DRUMROLL_VERSION}, {"build", build_identity()}};
   std::string output_note;
   auto out = resume ? std::make_unique<io::RunOutput>(result.out_dir, columns, attributes, resume->state, output_note)
                     : std::make_unique<io::RunOutput>(result.out_dir, columns, attributes);
   if (!output_note.empty()) log << "drumroll: warning: " << output_note << "\n";
+  out->set_flush_seconds(options.flush_seconds);
   SummaryBuilder summary(s, scene, world);
   SeriesSampler sampler(s, scene, summary);
   std::unique_ptr<coupling::ContainerLog> container_log;
@@ -155,6 +160,16 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
   }
   const double loop_start = omp_get_wtime();
   const std::int64_t steps_at_start = world.steps();
+  // A failed write stops the run: the message says where, and what can resume it.
+  std::optional<double> checkpoint_time;
+  if (resume) checkpoint_time = resume->header.time;
+  const auto write_failed = [&](const io::WriteError& e) {
+    const std::string path = restart::checkpoint_path(result.out_dir);
+    return io::WriteError(std::string(e.what()) + "; the run stopped at t = " + std::to_string(world.time()) + " s; " +
+                          (checkpoint_time ? path + " (t = " + std::to_string(*checkpoint_time) + " s) resumes it"
+                                           : std::string("there is no checkpoint to resume (output.checkpoint_every)")) +
+                          "; " + out->h5_path() + " holds the results up to its last flush");
+  };
   auto checkpoint = [&]() {
     dem::ScopedTimer t(world.profile().output);
     if (!std::isfinite(world.energy().mechanical())) return;  // never save a state that blew up
@@ -169,17 +184,16 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
     a.put("run.resumed_at", resumed_at);
     a.put_int("run.sampled_at_checkpoint", last_sample == world.steps() ? 1 : 0);
     restart::CheckpointHeader h;
-    h.drumroll_version = DRUMROLL_VERSION, h.scenario_file = s.file, h.scenario_keys = s.state_keys;
-    h.time = world.time(), h.steps = world.steps();
+    h.drumroll_version = DRUMROLL_VERSION, h.build = build_identity(), h.scenario_file = s.file;
+    h.scenario_keys = s.state_keys, h.time = world.time(), h.steps = world.steps();
     const double t0 = omp_get_wtime();
     const std::string path = restart::checkpoint_path(result.out_dir);
-    try {
-      restart::write_checkpoint(path, h, a);
-      info << "checkpoint at t = " << world.time() << " s: " << path << " ("
-           << std::filesystem::file_size(path) / 1e6 << " MB, " << omp_get_wtime() - t0 << " s)\n";
-    } catch (const restart::CheckpointError& e) {
-      log << "drumroll: warning: " << e.what() << "; the previous checkpoint stays\n";
-    }
+    // A failed checkpoint stops the run (io::WriteError): a long run must not go on unprotected.
+    restart::write_checkpoint(path, h, a);
+    checkpoint_time = world.time();
+    std::error_code ec;
+    info << "checkpoint at t = " << world.time() << " s: " << path << " ("
+         << std::filesystem::file_size(path, ec) / 1e6 << " MB, " << omp_get_wtime() - t0 << " s)\n";
   };
 
   const double dt = world.dt();
@@ -230,6 +244,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
       const std::int64_t k = world.steps();
       if (k % series_every == 0) trouble = sample(), last_sample = k;
       if (snapshot_every > 0 && k % snapshot_every == 0) snapshot();
+      out->flush_if_due();
       progress.update(world.time(), s.simulation.t_end, k, world.particles().size());
       if (g_signal.load() != 0) {
         result.status = RunStatus::Interrupted;
@@ -247,35 +262,41 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
   } catch (const dem::InstabilityError& e) {
     trouble = std::string(e.what()) + "; the time step " + std::to_string(dt) + " s is " +
               std::to_string(dt / scene.limits.critical) + " x the critical step";
+  } catch (const io::WriteError& e) {
+    throw write_failed(e);
   }
-  if (!trouble && (result.status == RunStatus::Interrupted || checkpoint_every > 0)) {
-    // The state at the end, so an interrupted run can be resumed and a finished one extended
-    // (resume with a larger simulation.t_end). It is written before the last, off-schedule
-    // sample below, which a resumed run drops again: its series then matches an uninterrupted one.
-    checkpoint();
+  try {
+    if (!trouble && (result.status == RunStatus::Interrupted || checkpoint_every > 0)) {
+      // The state at the end, so an interrupted run can be resumed and a finished one extended
+      // (resume with a larger simulation.t_end). It is written before the last, off-schedule
+      // sample below, which a resumed run drops again: its series then matches an uninterrupted one.
+      checkpoint();
+    }
+    if (!trouble && last_sample != world.steps()) trouble = sample();
+    if (trouble) {
+      result.status = RunStatus::Unstable;
+      result.message = "unstable: " + *trouble;
+      log << "drumroll: " << result.message << "\n";
+    }
+    const double loop_time = loop_before + omp_get_wtime() - loop_start;
+    const std::optional<double> loop_steal = progress.steal_since_start();
+    {
+      dem::ScopedTimer t(world.profile().output);
+      out->write_final(world.time(), world.particles(), sampler.fields(world.particles()));
+    }
+    if (container_log) container_log->write_kinematics_csv(result.out_dir + "/kinematics.csv");
+    out->close();
+    summary.write(result.out_dir + "/summary.json", result,
+                  {loop_time, total_before + omp_get_wtime() - wall_start, loop_time - loop_before,
+                   world.steps() - steps_at_start, loop_steal},
+                  sampler.worst_error());
+    progress.finish();
+    summary.print(info, result);
+    if (options.profile) print_profile(log, world.profile(), loop_time, world.steps(), world.particles().size());
+    return result;
+  } catch (const io::WriteError& e) {
+    throw write_failed(e);
   }
-  if (!trouble && last_sample != world.steps()) trouble = sample();
-  if (trouble) {
-    result.status = RunStatus::Unstable;
-    result.message = "unstable: " + *trouble;
-    log << "drumroll: " << result.message << "\n";
-  }
-  const double loop_time = loop_before + omp_get_wtime() - loop_start;
-  const std::optional<double> loop_steal = progress.steal_since_start();
-  {
-    dem::ScopedTimer t(world.profile().output);
-    out->write_final(world.time(), world.particles(), sampler.fields(world.particles()));
-  }
-  if (container_log) container_log->write_kinematics_csv(result.out_dir + "/kinematics.csv");
-  out->close();
-  summary.write(result.out_dir + "/summary.json", result,
-                {loop_time, total_before + omp_get_wtime() - wall_start, loop_time - loop_before,
-                 world.steps() - steps_at_start, loop_steal},
-                sampler.worst_error());
-  progress.finish();
-  summary.print(info, result);
-  if (options.profile) print_profile(log, world.profile(), loop_time, world.steps(), world.particles().size());
-  return result;
 }
 
 }  // namespace drumroll

@@ -13,6 +13,8 @@ struct RunOptions {
   bool profile = false; // print the per-phase timing at the end
   bool quiet = false;   // no progress lines
   std::string resume_dir;  // continue the run in this folder from its checkpoint.h5
+  bool accept_other_build = false;  // resume a checkpoint of another build (with a warning)
+  double flush_seconds = 5.0;  // run.h5 reaches the operating system at least this often (wall time)
 };
 
 enum class RunStatus { Completed, Stopped, Unstable, Interrupted };
@@ -24,8 +26,10 @@ struct RunResult {
   int exit_code() const { return status == RunStatus::Unstable ? 3 : status == RunStatus::Interrupted ? 130 : 0; }
 };
 
-// Throws InputError for bad input and restart::CheckpointError for a checkpoint that cannot be
-// resumed; numerical trouble ends the run with status Unstable.
+// Throws InputError for bad input, restart::CheckpointError for a checkpoint that cannot be
+// resumed and io::WriteError when an output cannot be written (full disk, file size limit: the
+// run stops there; the message names the file and the reason, and says which checkpoint can
+// resume it); numerical trouble ends the run with status Unstable.
 RunResult run_scenario(const Scenario& s, const RunOptions& options);
 
 }  // namespace drumroll

@@ -7,6 +7,8 @@
 #include <ostream>
 
 #include "coupling/motion_factory.hpp"
+#include "io/durable_file.hpp"
+#include "restart/build_id.hpp"
 
 namespace drumroll {
 
@@ -43,6 +45,7 @@ void SummaryBuilder::write(const std::string& path, const RunResult& r, const Ru
   j["scenario"] = s_.name;
   j["scenario_file"] = s_.file;
   j["drumroll_version"] = DRUMROLL_VERSION;
+  j["build"] = build_identity();
   j["status"] = status_name(r.status);
   j["message"] = r.message;
   j["steps"] = world_.steps();
@@ -135,7 +138,7 @@ void SummaryBuilder::write(const std::string& path, const RunResult& r, const Ru
   j["profile_s"] = {{"integrate", pr.integrate}, {"walls_move", pr.walls_move}, {"neighbors", pr.neighbors},
                     {"pair_contacts", pr.pair_contacts}, {"wall_contacts", pr.wall_contacts},
                     {"ledger", pr.ledger}, {"output", pr.output}, {"coupling", pr.coupling}};
-  std::ofstream(path) << std::setw(2) << j << "\n";
+  io::write_file_atomically(path, j.dump(2) + "\n");
 }
 
 void SummaryBuilder::print(std::ostream& o, const RunResult& r) const {

@@ -1,6 +1,8 @@
 #include "io/durable_file.hpp"
 
 #include <fcntl.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -80,6 +82,41 @@ void write_file_atomically(const std::string& path, const std::string& content) 
     fail(path, "cannot move " + tmp + " into place", err);
   }
   sync_directory(folder_of(path));
+}
+
+void reserve_space(const std::string& path, std::uint64_t end) {
+  char size[32];
+  std::snprintf(size, sizeof size, "%.1f MB", static_cast<double>(end) / 1e6);
+  rlimit limit{};
+  if (getrlimit(RLIMIT_FSIZE, &limit) == 0 && limit.rlim_cur != RLIM_INFINITY && end > limit.rlim_cur)
+    fail(path, std::string("no room to grow to ") + size, EFBIG);
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
+  if (fd < 0) fail(path, "cannot open it to reserve space", errno);
+  struct stat st {};
+  int rc = ::fstat(fd, &st), err = errno;
+  if (rc == 0 && static_cast<std::uint64_t>(st.st_size) < end) {
+    rc = ::fallocate(fd, FALLOC_FL_KEEP_SIZE, st.st_size, static_cast<off_t>(end - static_cast<std::uint64_t>(st.st_size)));
+    err = errno;
+    if (rc != 0 && (err == EOPNOTSUPP || err == ENOSYS)) rc = 0;  // no reservation here: writes may still fail
+  }
+  ::close(fd);
+  if (rc != 0) fail(path, std::string("no room to grow to ") + size, err);
+}
+
+void release_reserved_space(const std::string& path) noexcept {
+  // Growing by a byte and shrinking back frees the blocks allocated past the end.
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
+  if (fd < 0) return;
+  struct stat st {};
+  rlimit limit{};
+  if (::fstat(fd, &st) == 0) {
+    const bool may_grow = getrlimit(RLIMIT_FSIZE, &limit) != 0 || limit.rlim_cur == RLIM_INFINITY ||
+                          static_cast<rlim_t>(st.st_size) + 1 <= limit.rlim_cur;
+    if (may_grow && ::ftruncate(fd, st.st_size + 1) == 0 && ::ftruncate(fd, st.st_size) != 0) {
+      // only an I/O error gets here; the extra byte then stays
+    }
+  }
+  ::close(fd);
 }
 
 }  // namespace drumroll::io

@@ -26,6 +26,14 @@ std::vector<double> AppendableTable::column(std::size_t c) const {
   return read_doubles(group_.get(), columns_[c], rows, cols);
 }
 
+std::uint64_t AppendableTable::pending_bytes() const {
+  // The rows, and a new chunk of AppendableSeries (1024 values) for every 1024 of them and
+  // the one they start in.
+  std::uint64_t n = 0;
+  for (const auto& b : buffer_) n += (b.size() + (b.size() / 1024 + 1) * 1024) * sizeof(double);
+  return n;
+}
+
 void AppendableTable::append(const std::vector<double>& row) {
   for (std::size_t c = 0; c < columns_.size(); ++c) buffer_[c].push_back(c < row.size() ? row[c] : 0.0);
 }
@@ -45,11 +53,24 @@ RunOutput::RunOutput(const std::string& dir, const std::vector<std::string>& ser
   if (ec) throw WriteError(dir + ": cannot create the output folder: " + ec.message());
   guarded([&] {
     file_ = create_file(h5_path());
+    reserve(0);
     for (const auto& [k, v] : attributes) write_attribute(file_.get(), k, v);
     series_ = std::make_unique<AppendableTable>(file_.get(), "series", series_columns);
     create_group(file_.get(), "snapshots");
     flush_file(file_.get(), "flush");
   });
+}
+
+void RunOutput::reserve(std::uint64_t bytes) {
+  hsize_t size = 0;
+  if (H5Fget_filesize(file_.get(), &size) < 0) throw std::runtime_error("HDF5: size of the file unknown");
+  reserve_space(h5_path(), size + 2 * bytes + (std::uint64_t{1} << 18));
+}
+
+std::uint64_t RunOutput::pending_bytes() const {
+  std::uint64_t n = series_ ? series_->pending_bytes() : 0;
+  for (const auto& t : tables_) n += t->pending_bytes();
+  return n;
 }
 
 void RunOutput::guarded(const std::function<void()>& write) {
@@ -66,6 +87,9 @@ void RunOutput::guarded(const std::function<void()>& write) {
 }
 
 namespace {
+// What write_particles stores per grain: position, velocity, angular velocity (3 each),
+// orientation (4), speed, half axes (3), blockiness, shape and two dissipation rates.
+constexpr std::uint64_t kValuesPerGrain = 21;
 std::string table_key(const std::string& table, const std::string& column) { return "output." + table + "." + column; }
 }  // namespace
 
@@ -114,6 +138,10 @@ RunOutput::~RunOutput() {
     if (!failed_) close();
   } catch (...) {
   }
+  tables_.clear();
+  series_.reset();
+  file_.reset();
+  release_reserved_space(h5_path());
 }
 
 void RunOutput::reopen_snapshots(int keep) {
@@ -207,6 +235,7 @@ void RunOutput::write_snapshot(double t, const dem::Particles& p, const Particle
   char name[32];
   std::snprintf(name, sizeof name, "/snapshots/%06d", snapshots_);
   guarded([&] {
+    reserve(static_cast<std::uint64_t>(p.size()) * kValuesPerGrain * sizeof(double) + pending_bytes() + 65536);
     H5Handle g = create_group(file_.get(), name);
     write_attribute(g.get(), "time", t);
     write_particles(g.get(), p, fields);
@@ -220,6 +249,7 @@ void RunOutput::write_snapshot(double t, const dem::Particles& p, const Particle
 
 void RunOutput::write_final(double t, const dem::Particles& p, const ParticleFields& fields) {
   guarded([&] {
+    reserve(static_cast<std::uint64_t>(p.size()) * kValuesPerGrain * sizeof(double) + pending_bytes() + 65536);
     if (exists(file_.get(), "/final") && H5Ldelete(file_.get(), "/final", H5P_DEFAULT) < 0)
       throw std::runtime_error("HDF5: delete /final failed");
     H5Handle g = create_group(file_.get(), "/final");
@@ -235,6 +265,7 @@ void RunOutput::write_final(double t, const dem::Particles& p, const ParticleFie
 void RunOutput::flush() {
   if (!file_.valid()) return;
   guarded([&] {
+    reserve(pending_bytes() + 65536);
     series_->flush();
     for (auto& t : tables_) t->flush();
     flush_file(file_.get(), "flush");
@@ -243,14 +274,11 @@ void RunOutput::flush() {
 }
 
 void RunOutput::flush_if_due() {
-  if (std::chrono::duration<double>(std::chrono::steady_clock::now() - last_flush_).count() >= flush_seconds_) {
-    flush();
-    return;
-  }
-  // A full buffer goes to HDF5 (which passes it on to the file at the next flush).
-  if (series_ && series_->full()) guarded([&] { series_->flush(); });
-  for (auto& t : tables_)
-    if (t->full()) guarded([&] { t->flush(); });
+  bool due = std::chrono::duration<double>(std::chrono::steady_clock::now() - last_flush_).count() >= flush_seconds_;
+  // A full buffer is written with a complete flush too: each write to run.h5 ends flushed.
+  due = due || (series_ && series_->full());
+  for (const auto& t : tables_) due = due || t->full();
+  if (due) flush();
 }
 
 void RunOutput::close() {
@@ -262,6 +290,7 @@ void RunOutput::close() {
     series_.reset();
     file_.close("close");
   });
+  release_reserved_space(h5_path());
 }
 
 void RunOutput::write_xdmf() const {

@@ -36,6 +36,8 @@ class AppendableTable {
   // run.h5 goes through its error handling.
   void append(const std::vector<double>& row);
   bool full() const { return !buffer_.empty() && buffer_[0].size() >= 4096; }
+  // At most what writing the buffered rows adds to the file, chunk overheads included.
+  std::uint64_t pending_bytes() const;
   void flush();  // writes buffered rows to the file
   const std::vector<std::string>& columns() const { return columns_; }
   const std::string& name() const { return name_; }
@@ -88,6 +90,12 @@ class RunOutput {
   // Runs a write, turning an HDF5 failure into a WriteError naming run.h5; after one failure
   // run.h5 is not written again.
   void guarded(const std::function<void()>& write);
+  // Reserves room in run.h5 for the next `bytes` (twice over, plus a margin for HDF5's
+  // metadata) before they are written, so that a full disk or a file size limit stops the run
+  // between two complete flushes and run.h5 stays readable as the last one left it; a failure
+  // inside HDF5 instead can leave metadata pointing past the end of the file.
+  void reserve(std::uint64_t bytes);
+  std::uint64_t pending_bytes() const;
 
   std::string dir_;
   const restart::StateArchive* resume_ = nullptr;

@@ -196,7 +196,9 @@ auto reading(const std::string& path, F&& body) {
   try {
     f = io::open_file(path, false);
   } catch (const std::exception& e) {
-    if (has_hdf5_signature(path)) corrupt(path, std::string("an HDF5 file that cannot be opened, truncated or damaged: ") + e.what());
+    std::string why = e.what();
+    if (why.rfind(path + ": ", 0) == 0) why.erase(0, path.size() + 2);
+    if (has_hdf5_signature(path)) corrupt(path, "an HDF5 file that cannot be opened, truncated or damaged: " + why);
     throw CheckpointError(path + ": cannot read the checkpoint: not an HDF5 file (corrupt, or not a checkpoint)");
   }
   try {

@@ -29,15 +29,19 @@ extern "C" void on_signal(int sig) { g_signal.store(sig); }
 
 struct SignalGuard {
   using Handler = void (*)(int);
-  Handler old_int, old_term;
+  Handler old_int, old_term, old_xfsz;
   SignalGuard() {
     g_signal.store(0);
     old_int = std::signal(SIGINT, on_signal);
     old_term = std::signal(SIGTERM, on_signal);
+    // A file size limit (ulimit -f) then fails the write with EFBIG, reported like a full disk,
+    // instead of killing the run with a core dump.
+    old_xfsz = std::signal(SIGXFSZ, SIG_IGN);
   }
   ~SignalGuard() {
     std::signal(SIGINT, old_int);
     std::signal(SIGTERM, old_term);
+    std::signal(SIGXFSZ, old_xfsz);
   }
 };
 

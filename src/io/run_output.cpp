@@ -64,7 +64,25 @@ RunOutput::RunOutput(const std::string& dir, const std::vector<std::string>& ser
 void RunOutput::reserve(std::uint64_t bytes) {
   hsize_t size = 0;
   if (H5Fget_filesize(file_.get(), &size) < 0) throw std::runtime_error("HDF5: size of the file unknown");
-  reserve_space(h5_path(), size + 2 * bytes + (std::uint64_t{1} << 18));
+  reserve_space(h5_path(), size + bytes + bytes / 8 + (std::uint64_t{1} << 18));
+}
+
+void RunOutput::make_room(std::uint64_t bytes) {
+  if (failed_) throw WriteError(h5_path() + ": not written after an earlier write error");
+  try {
+    reserve(bytes);
+  } catch (const WriteError&) {
+    try {
+      flush();
+    } catch (const WriteError&) {
+      // the first error is the one reported
+    }
+    failed_ = true;
+    throw;
+  } catch (const std::exception& e) {
+    failed_ = true;
+    throw WriteError(h5_path() + ": cannot write the results (" + e.what() + ")");
+  }
 }
 
 std::uint64_t RunOutput::pending_bytes() const {
@@ -234,8 +252,8 @@ void RunOutput::write_particles(hid_t g, const dem::Particles& p, const Particle
 void RunOutput::write_snapshot(double t, const dem::Particles& p, const ParticleFields& fields) {
   char name[32];
   std::snprintf(name, sizeof name, "/snapshots/%06d", snapshots_);
+  make_room(static_cast<std::uint64_t>(p.size()) * kValuesPerGrain * sizeof(double) + pending_bytes() + 65536);
   guarded([&] {
-    reserve(static_cast<std::uint64_t>(p.size()) * kValuesPerGrain * sizeof(double) + pending_bytes() + 65536);
     H5Handle g = create_group(file_.get(), name);
     write_attribute(g.get(), "time", t);
     write_particles(g.get(), p, fields);
@@ -248,8 +266,8 @@ void RunOutput::write_snapshot(double t, const dem::Particles& p, const Particle
 }
 
 void RunOutput::write_final(double t, const dem::Particles& p, const ParticleFields& fields) {
+  make_room(static_cast<std::uint64_t>(p.size()) * kValuesPerGrain * sizeof(double) + pending_bytes() + 65536);
   guarded([&] {
-    reserve(static_cast<std::uint64_t>(p.size()) * kValuesPerGrain * sizeof(double) + pending_bytes() + 65536);
     if (exists(file_.get(), "/final") && H5Ldelete(file_.get(), "/final", H5P_DEFAULT) < 0)
       throw std::runtime_error("HDF5: delete /final failed");
     H5Handle g = create_group(file_.get(), "/final");

@@ -90,11 +90,14 @@ class RunOutput {
   // Runs a write, turning an HDF5 failure into a WriteError naming run.h5; after one failure
   // run.h5 is not written again.
   void guarded(const std::function<void()>& write);
-  // Reserves room in run.h5 for the next `bytes` (twice over, plus a margin for HDF5's
-  // metadata) before they are written, so that a full disk or a file size limit stops the run
-  // between two complete flushes and run.h5 stays readable as the last one left it; a failure
-  // inside HDF5 instead can leave metadata pointing past the end of the file.
+  // Reserves room in run.h5 for the next `bytes` (and a margin for HDF5's metadata) before they
+  // are written, so that a full disk or a file size limit stops the run between two complete
+  // flushes and run.h5 stays readable as the last one left it; a failure inside HDF5 instead can
+  // leave metadata pointing past the end of the file.
   void reserve(std::uint64_t bytes);
+  // reserve() for a snapshot: if there is no room for it, the buffered rows (which need far
+  // less) are still flushed before the WriteError goes on.
+  void make_room(std::uint64_t bytes);
   std::uint64_t pending_bytes() const;
 
   std::string dir_;

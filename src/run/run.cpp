@@ -171,7 +171,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
     const std::string path = restart::checkpoint_path(result.out_dir);
     return io::WriteError(std::string(e.what()) + "; the run stopped at t = " + std::to_string(world.time()) + " s; " +
                           (checkpoint_time ? path + " (t = " + std::to_string(*checkpoint_time) + " s) resumes it"
-                                           : std::string("there is no checkpoint to resume (output.checkpoint_every)")) +
+                                           : std::string("there is no checkpoint to resume from (output.checkpoint_every writes them)")) +
                           "; " + out->h5_path() + " holds the results up to its last flush");
   };
   auto checkpoint = [&]() {
@@ -219,9 +219,13 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
 
   Progress progress(s.output.progress_every, options.quiet, world.time(), world.steps());
   std::optional<std::string> trouble;
-  if (!resume) {
-    trouble = sample(), last_sample = world.steps();
-    if (snapshot_every > 0) snapshot();
+  try {
+    if (!resume) {
+      trouble = sample(), last_sample = world.steps();
+      if (snapshot_every > 0) snapshot();
+    }
+  } catch (const io::WriteError& e) {
+    throw write_failed(e);
   }
   // A run resumed from the checkpoint written at its end keeps the reason it ended.
   auto ended = [&]() -> std::optional<std::string> {

@@ -120,7 +120,8 @@ class SmallDisk {
     mounted_ = std::system(("mount -t tmpfs -o size=" + size + " drumroll_test " + dir + " 2>/dev/null").c_str()) == 0;
   }
   ~SmallDisk() {
-    if (mounted_) (void)std::system(("umount " + dir_).c_str());
+    // Lazily if a file on it is still open (a failed test), so that it never outlives the test.
+    if (mounted_) (void)std::system(("umount " + dir_ + " 2>/dev/null || umount -l " + dir_).c_str());
   }
   bool mounted() const { return mounted_; }
   bool grow(const std::string& size) {
@@ -151,6 +152,8 @@ TEST_CASE("a run that hits a file size limit stops with one message and exit 4, 
 }
 
 TEST_CASE("a run on a full disk (a small tmpfs) says so, stops with exit 4 and resumes once there is room", "[io]") {
+  const fs::path d = fs::temp_directory_path() / "drumroll_wfault_tmpfs";
+  (void)std::system(("umount -l " + d.string() + " 2>/dev/null").c_str());  // left by a crashed run
   const std::string dir = fresh_dir("tmpfs");
   SmallDisk disk(dir, "3m");
   if (!disk.mounted()) {
@@ -216,14 +219,27 @@ TEST_CASE("RunOutput reports a failed write naming run.h5 and its destructor nev
 }
 
 TEST_CASE("a run killed with SIGKILL keeps its series up to a few seconds before the kill", "[io]") {
-  const std::string out = fresh_dir("sigkill");
-  // Long enough not to end, no snapshots or checkpoints: only the wall-clock flush writes run.h5.
-  std::vector<Override> sets = {{"particles.count", "600"},          {"container.start_distance", "0.03"},
-                                {"container.rolling_resistance", "1e-3"}, {"stop.end_run", "false"},
-                                {"simulation.t_end", "30"},           {"output.progress_every", "0.2"}};
+  const std::string dir = fresh_dir("sigkill"), out = dir + "/run", scene = dir + "/bed.toml";
+  // A resting bed that does not end, with no container (whose log fills a buffer, and so
+  // flushes, every 4096 steps), no snapshots and no checkpoints: in the few hundred series rows
+  // of a few seconds only the wall-clock flush writes run.h5.
+  std::ofstream(scene) << R"([simulation]
+t_end = 1000
+[particles]
+count = 200
+radius = 0.6e-3
+region_min = [-0.003, 0.0, -0.003]
+region_max = [0.003, 0.015, 0.003]
+settle_time = 0.0
+[[wall]]
+type = "plane"
+normal = [0, 1, 0]
+[output]
+series_every = 1e-3
+progress_every = 0.2
+)";
   // One thread: on a loaded machine two threads can crawl at each barrier, the progress lines then far apart.
-  std::vector<std::string> args = {DRUMROLL_BINARY, "run", kStopScene, "--out", out, "--threads", "1"};
-  for (const Override& o : sets) args.insert(args.end(), {"--set", o.key + "=" + o.value});
+  std::vector<std::string> args = {DRUMROLL_BINARY, "run", scene, "--out", out, "--threads", "1"};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -289,6 +305,7 @@ TEST_CASE("a run killed with SIGKILL keeps its series up to a few seconds before
   const std::vector<double> t = series_t(out);
   REQUIRE(rows == t.size());
   REQUIRE(!t.empty());
+  REQUIRE(t.size() < 4096);  // no buffer filled up: the flushes were the clock's
   INFO("run.h5 holds the series to t = " << t.back() << " s");
   CHECK(t.back() >= t_due);
 }

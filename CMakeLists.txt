@@ -15,6 +15,9 @@ set(DRUMROLL_ARCH native CACHE STRING "-march target: native, or a portable leve
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=${DRUMROLL_ARCH} -DNDEBUG")
 set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O3 -march=${DRUMROLL_ARCH} -g -DNDEBUG")
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wno-unknown-pragmas -Wno-maybe-uninitialized)  # GCC 12 false positives inside Eigen
+# GCC notes that 8-lane vector returns change the calling convention without AVX-512 (a portable
+# DRUMROLL_ARCH): every translation unit is compiled for the same target, so it does not apply.
+add_compile_options(-Wno-psabi)
 # Nothing reads errno after a math call; without this GCC keeps every square root a scalar call
 # (to set errno on a negative argument) and will not vectorise a loop that has one.
 add_compile_options(-fno-math-errno)

@@ -49,7 +49,7 @@ std::uint32_t crc_of(const std::vector<T>& v) {
 // entries' own CRCs cover their bytes), so a changed header, a lost or an added entry shows.
 class FileChecksum {
  public:
-  explicit FileChecksum(const CheckpointHeader& h) {
+  explicit FileChecksum(const CheckpointHeader& h) : format_(h.format) {
     text(std::to_string(h.format)), text(h.drumroll_version), text(h.build), text(h.scenario_file);
     text(keys_text(h.scenario_keys)), bytes(&h.time, sizeof h.time), bytes(&h.steps, sizeof h.steps);
   }
@@ -57,8 +57,10 @@ class FileChecksum {
     text(group + "/" + key), bytes(&crc, sizeof crc);
   }
   std::int64_t value() const { return crc_; }
+  int format() const { return format_; }
 
  private:
+  int format_;
   void text(const std::string& s) { bytes(s.c_str(), s.size() + 1); }
   void bytes(const void* p, std::size_t n) { crc_ = crc32_of(p, n, crc_); }
   std::uint32_t crc_ = 0;
@@ -131,11 +133,12 @@ CheckpointHeader read_header(hid_t f, const std::string& path) {
   if (!io::exists(f, "/reals") || !io::exists(f, "/ints")) throw CheckpointError(path + ": not a drumroll checkpoint");
   CheckpointHeader h;
   h.format = static_cast<int>(io::read_attribute_double(f, "format"));
-  if (h.format != kCheckpointFormat)
-    throw CheckpointError(path + ": checkpoint format " + std::to_string(h.format) + ", this build reads format " +
-                          std::to_string(kCheckpointFormat) + " (written by another version of drumroll)");
+  if (h.format < kOldestCheckpointFormat || h.format > kCheckpointFormat)
+    throw CheckpointError(path + ": checkpoint format " + std::to_string(h.format) + ", this build reads formats " +
+                          std::to_string(kOldestCheckpointFormat) + "-" + std::to_string(kCheckpointFormat) +
+                          " (written by another version of drumroll)");
   h.drumroll_version = io::read_attribute_string(f, "drumroll_version");
-  h.build = io::read_attribute_string(f, "build");
+  if (h.format >= 2) h.build = io::read_attribute_string(f, "build");
   h.scenario_file = io::read_attribute_string(f, "scenario_file");
   h.scenario_keys = keys_from(io::read_attribute_string(f, "scenario_keys"));
   h.time = io::read_attribute_double(f, "time");
@@ -150,8 +153,9 @@ void verify_group(hid_t f, const char* name, FileChecksum& sum, const std::strin
   for (const std::string& k : io::member_names(g.get())) {
     io::H5Handle ds(H5Dopen2(g.get(), k.c_str(), H5P_DEFAULT), H5Dclose);
     if (!ds.valid()) throw std::runtime_error("HDF5: open dataset " + k + " failed");
-    if (!io::has_attribute(ds.get(), kCrc)) corrupt(path, "entry '" + k + "' has no checksum");
-    const auto stored = static_cast<std::uint32_t>(io::read_int_attribute(ds.get(), kCrc));
+    const bool checked = sum.format() >= 2;  // format 1 has no checksums
+    if (checked && !io::has_attribute(ds.get(), kCrc)) corrupt(path, "entry '" + k + "' has no checksum");
+    const auto stored = checked ? static_cast<std::uint32_t>(io::read_int_attribute(ds.get(), kCrc)) : 0u;
     ds.reset();
     sum.entry(name, k, stored);
     if (!state) continue;
@@ -167,7 +171,7 @@ void verify_group(hid_t f, const char* name, FileChecksum& sum, const std::strin
       actual = crc_of(w);
       state->ints[k] = std::move(w);
     }
-    if (actual != stored) {
+    if (checked && actual != stored) {
       char text[96];
       std::snprintf(text, sizeof text, "stored CRC-32 %08x, its bytes give %08x", stored, actual);
       corrupt(path, "entry '" + k + "' does not match its checksum: " + text);
@@ -176,6 +180,7 @@ void verify_group(hid_t f, const char* name, FileChecksum& sum, const std::strin
 }
 
 void verify_file(hid_t f, const FileChecksum& sum, const std::string& path) {
+  if (sum.format() < 2) return;
   if (!io::has_attribute(f, kChecksum)) corrupt(path, "it has no checksum");
   if (io::read_int_attribute(f, kChecksum) != sum.value())
     corrupt(path, "its header or its list of entries does not match the file's checksum");
@@ -238,9 +243,9 @@ Checkpoint read_checkpoint(const std::string& path) {
 std::string check_compatible(const CheckpointHeader& saved, const std::string& path, const std::string& version,
                              const std::vector<std::pair<std::string, std::string>>& scenario_keys,
                              bool accept_other_build) {
-  if (saved.format != kCheckpointFormat)
-    throw CheckpointError(path + ": checkpoint format " + std::to_string(saved.format) + ", this build reads format " +
-                          std::to_string(kCheckpointFormat));
+  if (saved.format < kOldestCheckpointFormat || saved.format > kCheckpointFormat)
+    throw CheckpointError(path + ": checkpoint format " + std::to_string(saved.format) + ", this build reads formats " +
+                          std::to_string(kOldestCheckpointFormat) + "-" + std::to_string(kCheckpointFormat));
   const std::map<std::string, std::string> a(saved.scenario_keys.begin(), saved.scenario_keys.end());
   const std::map<std::string, std::string> b(scenario_keys.begin(), scenario_keys.end());
   std::vector<std::string> diffs;
@@ -262,7 +267,9 @@ std::string check_compatible(const CheckpointHeader& saved, const std::string& p
   // compiler, flag, target or Bullet (whose contact manifolds are stored as raw bytes) may round
   // differently, so another build is refused unless the user accepts that.
   if (saved.drumroll_version == version && saved.build == build_identity()) return "";
-  const std::string both = "written by drumroll " + saved.drumroll_version + " [" + saved.build + "], this is drumroll " +
+  const std::string saved_build =
+      saved.format < 2 ? std::string("a build before checkpoints recorded theirs, format 1, without checksums") : saved.build;
+  const std::string both = "written by drumroll " + saved.drumroll_version + " [" + saved_build + "], this is drumroll " +
                            version + " [" + build_identity() + "]";
   if (!accept_other_build)
     throw CheckpointError(path + ": the checkpoint is of another build: " + both +

@@ -16,11 +16,14 @@ namespace drumroll::restart {
 // Bumped whenever what a checkpoint holds, or how a run reads it, changes (2: checksums and the
 // build identity).
 inline constexpr int kCheckpointFormat = 2;
+// Format 1 (before checksums and build identities) is still read, as a checkpoint of another
+// build: a run checkpointed before the change resumes with --accept-other-build, unchecked.
+inline constexpr int kOldestCheckpointFormat = 1;
 
 struct CheckpointHeader {
   int format = kCheckpointFormat;
   std::string drumroll_version;
-  std::string build;  // build_identity() of the program that wrote it
+  std::string build;  // build_identity() of the program that wrote it; empty in format 1
   std::string scenario_file;
   std::vector<std::pair<std::string, std::string>> scenario_keys;  // Scenario::state_keys
   double time = 0;

@@ -221,3 +221,26 @@ TEST_CASE("the build identity names the revision, compiler, target, flags and Bu
   CHECK(r.exit_code == 0);
   CHECK_THAT(r.output, Contains(build_identity()));
 }
+
+TEST_CASE("a format-1 checkpoint (before checksums and build identities) resumes only with --accept-other-build", "[restart]") {
+  const std::string dir = checkpointed_run("format1");
+  const std::string path = restart::checkpoint_path(dir);
+  {  // what a format-1 checkpoint holds: no build, no checksums
+    io::H5Handle f = io::open_file(path, true);
+    for (const char* a : {"build", "checksum"}) REQUIRE(H5Adelete(f.get(), a) >= 0);
+    for (const char* group : {"reals", "ints"}) {
+      io::H5Handle g = io::open_group(f.get(), group);
+      for (const std::string& k : io::member_names(g.get())) {
+        io::H5Handle ds(H5Dopen2(g.get(), k.c_str(), H5P_DEFAULT), H5Dclose);
+        REQUIRE(H5Adelete(ds.get(), "crc32") >= 0);
+      }
+    }
+    io::H5Handle a(H5Aopen(f.get(), "format", H5P_DEFAULT), H5Aclose);
+    const double one = 1;
+    REQUIRE(H5Awrite(a.get(), H5T_NATIVE_DOUBLE, &one) >= 0);
+  }
+  REQUIRE_THROWS_WITH(run(dir), Contains(path) && Contains("another build") && Contains("format 1") &&
+                                    Contains("--accept-other-build"));
+  CHECK(run(dir, true).status == RunStatus::Completed);
+  CHECK(restart::read_checkpoint_header(path).format == restart::kCheckpointFormat);
+}

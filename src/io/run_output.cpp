@@ -2,7 +2,7 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
+#include <sstream>
 
 namespace drumroll::io {
 
@@ -26,9 +26,16 @@ std::vector<double> AppendableTable::column(std::size_t c) const {
   return read_doubles(group_.get(), columns_[c], rows, cols);
 }
 
+std::uint64_t AppendableTable::pending_bytes() const {
+  // The rows, and a new chunk of AppendableSeries (1024 values) for every 1024 of them and
+  // the one they start in.
+  std::uint64_t n = 0;
+  for (const auto& b : buffer_) n += (b.size() + (b.size() / 1024 + 1) * 1024) * sizeof(double);
+  return n;
+}
+
 void AppendableTable::append(const std::vector<double>& row) {
   for (std::size_t c = 0; c < columns_.size(); ++c) buffer_[c].push_back(c < row.size() ? row[c] : 0.0);
-  if (buffer_[0].size() >= 4096) flush();
 }
 
 void AppendableTable::flush() {
@@ -41,14 +48,66 @@ void AppendableTable::flush() {
 RunOutput::RunOutput(const std::string& dir, const std::vector<std::string>& series_columns,
                      const std::map<std::string, std::string>& attributes)
     : dir_(dir) {
-  fs::create_directories(dir);
-  file_ = create_file(h5_path());
-  for (const auto& [k, v] : attributes) write_attribute(file_.get(), k, v);
-  series_ = std::make_unique<AppendableTable>(file_.get(), "series", series_columns);
-  create_group(file_.get(), "snapshots");
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw WriteError(dir + ": cannot create the output folder: " + ec.message());
+  guarded([&] {
+    file_ = create_file(h5_path());
+    reserve(0);
+    for (const auto& [k, v] : attributes) write_attribute(file_.get(), k, v);
+    series_ = std::make_unique<AppendableTable>(file_.get(), "series", series_columns);
+    create_group(file_.get(), "snapshots");
+    flush_file(file_.get(), "flush");
+  });
+}
+
+void RunOutput::reserve(std::uint64_t bytes) {
+  hsize_t size = 0;
+  if (H5Fget_filesize(file_.get(), &size) < 0) throw std::runtime_error("HDF5: size of the file unknown");
+  reserve_space(h5_path(), size + bytes + bytes / 8 + (std::uint64_t{1} << 18));
+}
+
+void RunOutput::make_room(std::uint64_t bytes) {
+  if (failed_) throw WriteError(h5_path() + ": not written after an earlier write error");
+  try {
+    reserve(bytes);
+  } catch (const WriteError&) {
+    try {
+      flush();
+    } catch (const WriteError&) {
+      // the first error is the one reported
+    }
+    failed_ = true;
+    throw;
+  } catch (const std::exception& e) {
+    failed_ = true;
+    throw WriteError(h5_path() + ": cannot write the results (" + e.what() + ")");
+  }
+}
+
+std::uint64_t RunOutput::pending_bytes() const {
+  std::uint64_t n = series_ ? series_->pending_bytes() : 0;
+  for (const auto& t : tables_) n += t->pending_bytes();
+  return n;
+}
+
+void RunOutput::guarded(const std::function<void()>& write) {
+  if (failed_) throw WriteError(h5_path() + ": not written after an earlier write error");
+  try {
+    write();
+  } catch (const WriteError&) {
+    failed_ = true;
+    throw;
+  } catch (const std::exception& e) {
+    failed_ = true;
+    throw WriteError(h5_path() + ": cannot write the results (" + e.what() + ")");
+  }
 }
 
 namespace {
+// What write_particles stores per grain: position, velocity, angular velocity (3 each),
+// orientation (4), speed, half axes (3), blockiness, shape and two dissipation rates.
+constexpr std::uint64_t kValuesPerGrain = 21;
 std::string table_key(const std::string& table, const std::string& column) { return "output." + table + "." + column; }
 }  // namespace
 
@@ -75,20 +134,33 @@ RunOutput::RunOutput(const std::string& dir, const std::vector<std::string>& ser
            "is built from the checkpoint's copy of the time series (snapshots before the resume are lost)";
     std::error_code ignored;
     fs::rename(h5_path(), h5_path() + ".damaged", ignored);
-    file_ = create_file(h5_path());
-    for (const auto& [k, v] : attributes) write_attribute(file_.get(), k, v);
-    series_ = std::make_unique<AppendableTable>(file_.get(), "series", series_columns);
-    for (std::size_t r = 0; r < rows_of("series"); ++r) {
-      std::vector<double> row;
-      for (const auto& c : series_columns) row.push_back(resume.real_array(table_key("series", c)).at(r));
-      series_->append(row);
-    }
-    create_group(file_.get(), "snapshots");
+    guarded([&] {
+      file_ = create_file(h5_path());
+      for (const auto& [k, v] : attributes) write_attribute(file_.get(), k, v);
+      series_ = std::make_unique<AppendableTable>(file_.get(), "series", series_columns);
+      for (std::size_t r = 0; r < rows_of("series"); ++r) {
+        std::vector<double> row;
+        for (const auto& c : series_columns) row.push_back(resume.real_array(table_key("series", c)).at(r));
+        series_->append(row);
+      }
+      create_group(file_.get(), "snapshots");
+    });
     rebuilt_ = true;
   }
 }
 
-RunOutput::~RunOutput() { close(); }
+RunOutput::~RunOutput() {
+  // Reached without close() only when the run is already ending on an error, which is the one
+  // to report: a second failure here is dropped (a destructor must not throw).
+  try {
+    if (!failed_) close();
+  } catch (...) {
+  }
+  tables_.clear();
+  series_.reset();
+  file_.reset();
+  release_reserved_space(h5_path());
+}
 
 void RunOutput::reopen_snapshots(int keep) {
   if (exists(file_.get(), "/final")) H5Ldelete(file_.get(), "/final", H5P_DEFAULT);
@@ -113,31 +185,35 @@ void RunOutput::reopen_snapshots(int keep) {
 
 void RunOutput::save_state(restart::StateArchive& a) {
   flush();
-  std::vector<AppendableTable*> all = {series_.get()};
-  for (auto& t : tables_) all.push_back(t.get());
-  for (AppendableTable* t : all) {
-    a.put_int("output." + t->name() + ".rows", static_cast<std::int64_t>(t->rows()));
-    for (std::size_t c = 0; c < t->columns().size(); ++c) a.put(table_key(t->name(), t->columns()[c]), t->column(c));
-  }
-  a.put_int("output.snapshots", snapshots_);
+  guarded([&] {
+    std::vector<AppendableTable*> all = {series_.get()};
+    for (auto& t : tables_) all.push_back(t.get());
+    for (AppendableTable* t : all) {
+      a.put_int("output." + t->name() + ".rows", static_cast<std::int64_t>(t->rows()));
+      for (std::size_t c = 0; c < t->columns().size(); ++c) a.put(table_key(t->name(), t->columns()[c]), t->column(c));
+    }
+    a.put_int("output.snapshots", snapshots_);
+  });
 }
 
 AppendableTable& RunOutput::add_table(const std::string& group, const std::vector<std::string>& columns) {
-  if (!resume_) {
+  guarded([&] {
+    if (!resume_) {
+      tables_.push_back(std::make_unique<AppendableTable>(file_.get(), group, columns));
+      return;
+    }
+    const auto rows = static_cast<std::size_t>(resume_->integer("output." + group + ".rows"));
+    if (!rebuilt_) {
+      tables_.push_back(std::make_unique<AppendableTable>(file_.get(), group, columns, rows));
+      return;
+    }
     tables_.push_back(std::make_unique<AppendableTable>(file_.get(), group, columns));
-    return *tables_.back();
-  }
-  const auto rows = static_cast<std::size_t>(resume_->integer("output." + group + ".rows"));
-  if (!rebuilt_) {
-    tables_.push_back(std::make_unique<AppendableTable>(file_.get(), group, columns, rows));
-    return *tables_.back();
-  }
-  tables_.push_back(std::make_unique<AppendableTable>(file_.get(), group, columns));
-  for (std::size_t r = 0; r < rows; ++r) {
-    std::vector<double> row;
-    for (const auto& c : columns) row.push_back(resume_->real_array(table_key(group, c)).at(r));
-    tables_.back()->append(row);
-  }
+    for (std::size_t r = 0; r < rows; ++r) {
+      std::vector<double> row;
+      for (const auto& c : columns) row.push_back(resume_->real_array(table_key(group, c)).at(r));
+      tables_.back()->append(row);
+    }
+  });
   return *tables_.back();
 }
 
@@ -175,20 +251,30 @@ void RunOutput::write_particles(hid_t g, const dem::Particles& p, const Particle
 
 void RunOutput::write_snapshot(double t, const dem::Particles& p, const ParticleFields& fields) {
   char name[32];
-  std::snprintf(name, sizeof name, "/snapshots/%06d", snapshots_++);
-  H5Handle g = create_group(file_.get(), name);
-  write_attribute(g.get(), "time", t);
-  write_particles(g.get(), p, fields);
+  std::snprintf(name, sizeof name, "/snapshots/%06d", snapshots_);
+  make_room(static_cast<std::uint64_t>(p.size()) * kValuesPerGrain * sizeof(double) + pending_bytes() + 65536);
+  guarded([&] {
+    H5Handle g = create_group(file_.get(), name);
+    write_attribute(g.get(), "time", t);
+    write_particles(g.get(), p, fields);
+    g.close(std::string("close group ") + name);
+  });
+  ++snapshots_;
   grids_.push_back({name, t, p.size()});
   flush();
   write_xdmf();
 }
 
 void RunOutput::write_final(double t, const dem::Particles& p, const ParticleFields& fields) {
-  if (exists(file_.get(), "/final")) H5Ldelete(file_.get(), "/final", H5P_DEFAULT);
-  H5Handle g = create_group(file_.get(), "/final");
-  write_attribute(g.get(), "time", t);
-  write_particles(g.get(), p, fields);
+  make_room(static_cast<std::uint64_t>(p.size()) * kValuesPerGrain * sizeof(double) + pending_bytes() + 65536);
+  guarded([&] {
+    if (exists(file_.get(), "/final") && H5Ldelete(file_.get(), "/final", H5P_DEFAULT) < 0)
+      throw std::runtime_error("HDF5: delete /final failed");
+    H5Handle g = create_group(file_.get(), "/final");
+    write_attribute(g.get(), "time", t);
+    write_particles(g.get(), p, fields);
+    g.close("close group /final");
+  });
   final_ = Grid{"/final", t, p.size()};
   flush();
   write_xdmf();
@@ -196,22 +282,37 @@ void RunOutput::write_final(double t, const dem::Particles& p, const ParticleFie
 
 void RunOutput::flush() {
   if (!file_.valid()) return;
-  series_->flush();
-  for (auto& t : tables_) t->flush();
-  H5Fflush(file_.get(), H5F_SCOPE_GLOBAL);
+  guarded([&] {
+    reserve(pending_bytes() + 65536);
+    series_->flush();
+    for (auto& t : tables_) t->flush();
+    flush_file(file_.get(), "flush");
+  });
+  last_flush_ = std::chrono::steady_clock::now();
+}
+
+void RunOutput::flush_if_due() {
+  bool due = std::chrono::duration<double>(std::chrono::steady_clock::now() - last_flush_).count() >= flush_seconds_;
+  // A full buffer is written with a complete flush too: each write to run.h5 ends flushed.
+  due = due || (series_ && series_->full());
+  for (const auto& t : tables_) due = due || t->full();
+  if (due) flush();
 }
 
 void RunOutput::close() {
   if (!file_.valid()) return;
   flush();
-  tables_.clear();
-  series_.reset();
-  file_.reset();
+  guarded([&] {
+    // Datasets and groups first: a file closes only when nothing in it is open.
+    tables_.clear();
+    series_.reset();
+    file_.close("close");
+  });
+  release_reserved_space(h5_path());
 }
 
 void RunOutput::write_xdmf() const {
-  const std::string tmp = dir_ + "/run.xdmf.tmp";
-  std::ofstream o(tmp);
+  std::ostringstream o;
   o.precision(17);  // times of snapshots microseconds apart, late in a long run, stay distinct
   o << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
     << "  <Grid Name=\"snapshots\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
@@ -248,8 +349,7 @@ void RunOutput::write_xdmf() const {
     o << "   </Grid>\n";
   }
   o << "  </Grid>\n </Domain>\n</Xdmf>\n";
-  o.close();
-  fs::rename(tmp, dir_ + "/run.xdmf");
+  write_file_atomically(dir_ + "/run.xdmf", o.str());
 }
 
 }  // namespace drumroll::io

@@ -6,9 +6,7 @@
 #include <ostream>
 #include <sstream>
 
-#include "coupling/motion_factory.hpp"
-#include "run/output_schedule.hpp"
-#include "run/scene.hpp"
+#include "run/run_scene.hpp"
 
 namespace drumroll {
 
@@ -53,19 +51,14 @@ Burst timed_burst(dem::World& world, coupling::ContainerMotion* motion, double s
 }  // namespace
 
 int check_scenario(const Scenario& s, const CheckOptions& options, std::ostream& out) {
-  const auto pose = coupling::initial_container_pose(s);
-  Scene scene = assemble_scene(s, pose, out);
-  dem::World& world = *scene.world;
-  const dem::Particles& p = world.particles();
-  std::size_t spheres = 0;
-  double fill = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) spheres += p.props.shape[i] == dem::ShapeKind::Sphere, fill += p.props.mass[i];
-  out << "grains: " << p.size() << " (" << spheres << " spheres, " << p.size() - spheres << " super-quadrics), "
-      << fill * 1e3 << " g\n";
-  // Counted first: a frozen fill leaves the DEM world for the container body here.
-  auto motion = coupling::make_container_motion(s, world, scene.container_wall, out);
-  const std::size_t grains = world.particles().size();
-  const OutputSchedule schedule = output_schedule(s, world.dt());
+  RunScene rs = prepare_scene(s, {nullptr, false, {}}, out);  // as `run` prepares it, but for settling
+  dem::World& world = *rs.scene.world;
+  const Scene& scene = rs.scene;
+  const OutputSchedule& schedule = rs.schedule;
+  coupling::ContainerMotion* motion = rs.motion.get();
+  out << "grains: " << rs.fill.grains << " (" << rs.fill.spheres << " spheres, " << rs.fill.grains - rs.fill.spheres
+      << " super-quadrics), " << rs.fill.mass * 1e3 << " g\n";
+  const std::size_t grains = world.particles().size();  // a frozen fill has left the DEM world
   for (const std::string& note : schedule.notes) out << "note: " << note << "\n";
   if (motion && s.motion.mode == "prescribed")  // the free-rolling container has said this itself
     out << "container: " << motion->mass() << " kg, I = " << motion->inertia() << " kg m^2 about its axis (empty)\n";
@@ -79,7 +72,7 @@ int check_scenario(const Scenario& s, const CheckOptions& options, std::ostream&
 
   int code = 0;
   if (options.burst_seconds > 0 && grains > 0) {
-    const Burst b = timed_burst(world, motion.get(), options.burst_seconds);
+    const Burst b = timed_burst(world, motion, options.burst_seconds);
     if (b.unstable) {
       out << "unstable within the first " << b.steps + 2 << " steps: " << b.why << "\n";
       code = 3;

@@ -25,7 +25,8 @@ run() {  # bin tag: prints particle-steps/s and the steal share
   rm -rf $out/arch_$2
   $1/drumroll run scenarios/bench_drum.toml --quiet --threads 2 --out $out/arch_$2 --set simulation.t_end=$t_end \
     --set particles.from="\"$out/drum_settled.h5\"" \
-    --set 'wall=[{type="cylinder", name="drum", axis=[0,0,1], radius=0.0375, length=0.2, angular_velocity=[0,0,20.0]}]'
+    --set 'wall=[{type="cylinder", name="drum", axis=[0,0,1], radius=0.0375, length=0.2, angular_velocity=[0,0,20.0]}]' \
+    2> >(grep -v "ignored: particles" >&2)  # the generator's keys, unused beside the bed
   /usr/bin/python3 -c "
 import json, sys
 s = json.load(open(sys.argv[1]))['this_process']

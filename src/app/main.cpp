@@ -1,5 +1,6 @@
 // drumroll: the command line. `run` a scenario, `check` it without running, `sweep` over cases.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <exception>
 #include <filesystem>
 #include <iostream>
@@ -11,6 +12,7 @@
 #include "restart/state_archive.hpp"
 #include "run/check.hpp"
 #include "run/run.hpp"
+#include "scenario/fidelity.hpp"
 #include "scenario/input_error.hpp"
 #include "scenario/scenario.hpp"
 #include "sweep/sweep.hpp"
@@ -26,6 +28,14 @@ std::vector<drumroll::Override> parse_overrides(const std::vector<std::string>& 
     out.push_back({kv.substr(0, eq), kv.substr(eq + 1)});
   }
   return out;
+}
+
+// --fidelity LEVEL is simulation.fidelity = "LEVEL", after every --set.
+drumroll::Override fidelity_override(const std::string& level) {
+  const auto& names = drumroll::fidelity_levels();
+  if (std::find(names.begin(), names.end(), level) == names.end())
+    throw drumroll::InputError("--fidelity " + level + ": must be one of draft, design, publication");
+  return {"simulation.fidelity", "\"" + level + "\""};
 }
 
 }  // namespace
@@ -53,11 +63,17 @@ int main(int argc, char** argv) {
                 "with --resume: continue a checkpoint written by another build (warns: the result may then "
                 "differ from an uninterrupted run)");
 
+  std::string fidelity;
+  run->add_option("--fidelity", fidelity,
+                  "draft, design or publication: the level's step, grain model, coarse-graining, contact carry and "
+                  "sub-steps for every such key the scenario leaves unset (simulation.fidelity)");
+
   CLI::App* check = app.add_subcommand(
       "check", "assemble a scenario's scene without running it: every refusal `run` makes, and the run's cost");
   check->add_option("scenario", scenario, "scenario file (TOML)")->required();
   check->add_option("--set", sets, "override a scenario key (repeatable)");
   check->add_option("--threads", threads, "OpenMP threads for the forecast (default: all cores)");
+  check->add_option("--fidelity", fidelity, "draft, design or publication, as for run");
   bool no_forecast = false;
   check->add_flag("--no-forecast", no_forecast, "skip the timed burst of steps behind the wall-time forecast");
 
@@ -89,8 +105,11 @@ int main(int argc, char** argv) {
       if (case_option->count() > 0) opt.only_case = only_case;
       return drumroll::sweep::run_sweep(spec, opt, ranks, std::cerr);
     }
-    const drumroll::Scenario s = drumroll::load_scenario(scenario, parse_overrides(sets));
+    std::vector<drumroll::Override> overrides = parse_overrides(sets);
+    if (!fidelity.empty()) overrides.push_back(fidelity_override(fidelity));
+    const drumroll::Scenario s = drumroll::load_scenario(scenario, overrides);
     for (const std::string& w : s.warnings) std::cerr << "drumroll: warning: " << w << "\n";
+    if (!s.fidelity.level.empty()) std::cerr << "drumroll: " << drumroll::fidelity_text(s.fidelity) << "\n";
     if (threads > 0) omp_set_num_threads(threads);
     if (check->parsed()) {
       drumroll::CheckOptions opt;

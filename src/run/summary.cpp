@@ -9,6 +9,7 @@
 #include "coupling/motion_factory.hpp"
 #include "io/durable_file.hpp"
 #include "restart/build_id.hpp"
+#include "scenario/fidelity.hpp"
 
 namespace drumroll {
 
@@ -136,6 +137,15 @@ void SummaryBuilder::write(const std::string& path, const RunResult& r, const Ru
     if (s_.motion.mode == "free") j["container"]["substeps"] = s_.motion.substeps;
   }
   j["warnings"] = s_.warnings;
+  if (!s_.fidelity.level.empty()) {
+    auto object = [](const std::vector<std::pair<std::string, std::string>>& kv) {
+      json o = json::object();
+      for (const auto& [k, v] : kv) o[k] = v;
+      return o;
+    };
+    j["fidelity"] = {{"level", s_.fidelity.level}, {"applied", object(s_.fidelity.applied)},
+                     {"kept", object(s_.fidelity.kept)}};
+  }
   // The intervals as run, in whole steps (output_schedule notes any rounding).
   const double dt = world_.dt();
   auto interval = [&](std::int64_t steps) { return steps > 0 ? json(static_cast<double>(steps) * dt) : json(nullptr); };
@@ -159,6 +169,7 @@ void SummaryBuilder::print(std::ostream& o, const RunResult& r) const {
     << (d > 0 ? 100 * e.dissipated_tangential() / d : 0) << " %; energy balance error "
     << 100 * world_.balance_error() << " %\n";
   if (log_) print_container(o, r);
+  if (!s_.fidelity.level.empty()) o << "  " << fidelity_text(s_.fidelity) << "\n";
   o << "  results in " << r.out_dir << "/ (run.h5, run.xdmf, summary.json" << (log_ ? ", kinematics.csv" : "") << ")\n";
 }
 

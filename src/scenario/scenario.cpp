@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "rigid/ramp_geometry.hpp"
+#include "scenario/fidelity.hpp"
 #include "scenario/input_error.hpp"
 #include "scenario/table_reader.hpp"
 
@@ -142,6 +143,13 @@ PopulationDef read_population(TableReader& t, const std::string& file) {
     p.region_max = t.vec3("region_max", dim::kLength, std::nullopt);
     if (((*p.region_max - *p.region_min).array() <= 0).any())
       t.fail("region_max", "must exceed region_min in every coordinate");
+  }
+  p.coarse_grain = t.number("coarse_grain", dim::kNone, 1.0, Bounds::closed(1, 10));
+  if (p.coarse_grain != 1.0) {
+    if (!p.from.empty()) t.fail("coarse_grain", "a settled bed (particles.from) keeps the grains it holds");
+    const double f = p.coarse_grain;
+    p.radius_min *= f, p.radius_max *= f, p.major_axis_min *= f, p.major_axis_max *= f;
+    if (p.count) p.count = std::max<std::int64_t>(1, std::llround(static_cast<double>(*p.count) / (f * f * f)));
   }
   p.settle_time = t.number("settle_time", dim::kTime, p.settle_time, Bounds::non_negative());
   p.settle_speed = t.number("settle_speed", dim::kVelocity, p.settle_speed, Bounds::positive());
@@ -323,7 +331,7 @@ void note_ignored_keys(const toml::table& root, Scenario& s) {
     std::vector<std::string> generator;
     for (const char* k : {"shape", "count", "fill", "packing_fraction", "density", "seed", "radius", "radius_min",
                           "radius_max", "major_axis_min", "major_axis_max", "major_axis_is", "aspect_min", "aspect_max",
-                          "blockiness_min", "blockiness_max", "spheres_of_equal_volume", "region_min", "region_max",
+                          "blockiness_min", "blockiness_max", "spheres_of_equal_volume", "coarse_grain", "region_min", "region_max",
                           "settle_time", "settle_speed", "save_settled"})
       generator.push_back(std::string("particles.") + k);
     ignored(generator, "the grains come from the settled bed particles.from = " + s.population.from);
@@ -355,6 +363,9 @@ Scenario parse_scenario(const std::string& text, const std::string& file,
   for (const Override& o : overrides) apply_override(root_table, o, file);
 
   Scenario s;
+  std::vector<std::string> set_keys;
+  for (const Override& o : overrides) set_keys.push_back(o.key);
+  s.fidelity = apply_fidelity(root_table, file, set_keys);
   s.state_keys = state_keys(root_table);
   s.file = file;
   s.name = fs::path(file).stem().string();
@@ -363,6 +374,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file,
   if (root.has_table("simulation")) {
     TableReader t = root.table("simulation");
     SimulationDef& d = s.simulation;
+    t.string("fidelity", "", fidelity_levels());  // applied above (apply_fidelity)
     d.dt = t.optional_number("dt", dim::kTime, Bounds::positive());
     if (d.dt && t.has("dt_fraction")) t.fail("dt_fraction", "give either 'dt' or 'dt_fraction', not both");
     d.dt_fraction = t.number("dt_fraction", dim::kNone, d.dt_fraction, Bounds::open_closed(0, 1));

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "dem/contact_params.hpp"
@@ -52,6 +53,10 @@ struct PopulationDef {  // a generated bed, [particles]
   // Draw the super-quadric population but make each grain a sphere of the same volume (the
   // shape knob of the speed-accuracy study: same sizes, same random stream).
   bool spheres_of_equal_volume = false;
+  // Coarse-graining at equal fill mass: every size drawn is multiplied by this factor and a given
+  // count divided by its cube (a fill fraction gives the fewer grains by itself). The contact
+  // law is unchanged (the speed-accuracy study's "grains at the same fill mass").
+  double coarse_grain = 1.0;
   double density = 1600;
   std::uint64_t seed = 1;
   std::optional<Vec3> region_min, region_max;  // fill box (default: inside the container)
@@ -134,6 +139,14 @@ struct ReferenceDef {
   std::string source;               // who measured it
 };
 
+// simulation.fidelity (scenario/fidelity.hpp): a named set of the knobs that trade accuracy for
+// speed, applied to the keys the scenario leaves unset.
+struct FidelityDef {
+  std::string level;  // "" when the scenario names none
+  std::vector<std::pair<std::string, std::string>> applied;  // keys the level set, with its values
+  std::vector<std::pair<std::string, std::string>> kept;     // keys it would set that the scenario sets, with theirs
+};
+
 struct Scenario {
   std::string file;  // path as given
   std::string name;  // file stem
@@ -156,6 +169,8 @@ struct Scenario {
   // Keys that were given but have no effect in this scenario, each with its reason; `run` and
   // `check` print them and the summary keeps them.
   std::vector<std::string> warnings;
+  // simulation.fidelity: the level and the knob values it set or left to the scenario.
+  FidelityDef fidelity;
 };
 
 // Key=value overrides from the command line (`--set contact.friction=0.3`).

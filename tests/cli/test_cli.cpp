@@ -104,3 +104,28 @@ TEST_CASE("a signal while the bed settles stops the run cleanly with exit code 1
   CHECK_THAT(o.output, Contains("while settling the bed") && Contains("nothing to resume"));
   CHECK_FALSE(fs::exists(out + "/run.h5"));
 }
+
+TEST_CASE("--fidelity sets the level's knobs, and the summary and the closing report say which and what", "[cli]") {
+  const std::string f = write("cli_fidelity.toml", "[simulation]\nt_end = 0.002\n[particles]\ncount = 40\nradius = 1e-3\n"
+                                                   "settle_time = 0\nregion_min = [-0.01, 0.001, -0.01]\n"
+                                                   "region_max = [0.01, 0.02, 0.01]\n[[wall]]\ntype=\"plane\"\nnormal=[0,1,0]\n");
+  const std::string out = (fs::temp_directory_path() / "cli_fidelity_out").string();
+  fs::remove_all(out);
+  const Outcome o = shell(std::string(DRUMROLL_BINARY) + " run " + f + " --out " + out +
+                          " --fidelity draft --set particles.coarse_grain=1.25 --threads 1");
+  INFO(o.output);
+  REQUIRE(o.code == 0);
+  CHECK_THAT(o.output, Contains("fidelity draft: set simulation.dt_fraction = 0.2") &&
+                           Contains("kept as given: particles.coarse_grain = 1.25"));
+  std::ifstream in(out + "/summary.json");
+  REQUIRE(in);
+  const nlohmann::json s = nlohmann::json::parse(in);
+  CHECK(s["fidelity"]["level"] == "draft");
+  CHECK(s["fidelity"]["applied"]["simulation.dt_fraction"] == "0.2");
+  CHECK(s["fidelity"]["kept"]["particles.coarse_grain"] == "1.25");
+  CHECK(s["dt_fraction_of_critical"].get<double>() == Approx(0.2));
+  CHECK(s["particles"].get<int>() == 20);  // 40 / 1.25^3 = 20.48
+  const Outcome bad = shell(std::string(DRUMROLL_BINARY) + " check " + f + " --fidelity quick");
+  CHECK(bad.code == 2);
+  CHECK_THAT(bad.output, Contains("--fidelity quick") && Contains("draft, design, publication"));
+}

@@ -175,6 +175,8 @@ std::vector<Key> keys() {
        [](S s) { return s.population.major_axis_min; }},
       {"particles.major_axis_max", Kind::kLength, kQuadrics + "major_axis_min = 1e-9\nmajor_axis_max = @\n" + kPlane,
        [](S s) { return s.population.major_axis_max; }},
+      {"particles.coarse_grain", Kind::kNone, kSpheres + "coarse_grain = @\n" + kPlane,
+       [](S s) { return s.population.coarse_grain; }, "1.5"},
       {"particles.aspect_min", Kind::kNone, kQuadrics + "aspect_min = @\n" + kPlane, [](S s) { return s.population.aspect_min; }, "0.9"},
       {"particles.aspect_max", Kind::kNone, kQuadrics + "aspect_max = @\n" + kPlane, [](S s) { return s.population.aspect_max; }, "0.9"},
       {"particles.blockiness_min", Kind::kNone, kQuadrics + "blockiness_min = @\n" + kPlane,

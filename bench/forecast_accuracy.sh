@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# How well `drumroll check` forecasts a run's wall time: for each shipped scenario that runs in
+# minutes, `check` (its timed burst) and then the `run` itself, back to back, on THREADS
+# (default 2) threads. Prints the forecast wall time (time loop plus settling at most) against
+# the run's total wall time, and the burst's particle-steps/s against the time loop's, with
+# their ratios. bench_drum (50 000 grains settled for 0.25 s) and ramp_release (the paper scene,
+# an hour) are left out unless SCENARIOS lists them.
+#   bash bench/forecast_accuracy.sh
+#   SCENARIOS="scenarios/ramp_release_quick.toml" THREADS=1 bash bench/forecast_accuracy.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+threads=${THREADS:-2}
+scenarios=${SCENARIOS:-"scenarios/bench_sq_bed.toml scenarios/critical_angle.toml scenarios/empty_container.toml
+  scenarios/frozen_fill.toml scenarios/ramp_release_quick.toml scenarios/repose_drum.toml scenarios/settling_bed.toml
+  scenarios/stop_regression.toml"}
+[ -n "${BIN:-}" ] || { bash scripts/build.sh; BIN=./build/drumroll; }
+out=$PWD/build/bench/forecast
+mkdir -p "$out"
+printf "%-22s %12s %12s %7s %14s %14s %7s\n" scenario "forecast s" "actual s" ratio "burst pst/s" "loop pst/s" ratio
+for f in $scenarios; do
+  name=$(basename "$f" .toml)
+  "$BIN" check "$f" --threads "$threads" > "$out/$name.check.txt" 2>&1
+  rm -rf "$out/$name"
+  "$BIN" run "$f" --threads "$threads" --quiet --out "$out/$name" > "$out/$name.run.txt" 2>&1 || true
+  /usr/bin/python3 - "$name" "$out/$name.check.txt" "$out/$name/summary.json" <<'PY'
+import json, re, sys
+name, check, summary = sys.argv[1:]
+text = open(check).read()
+m = re.search(r"forecast: ([0-9.e+]+) steps/s \(([0-9.e+]+) particle-steps/s\).*\(([0-9.e+]+) s\)", text)
+s = json.load(open(summary))
+actual = s["total_wall_time_s"]
+loop = s["this_process"]["particle_steps_per_second"]
+if not m:
+    print("%-22s no forecast in %s" % (name, check)); sys.exit()
+seconds, burst = float(m.group(3)), float(m.group(2))
+print("%-22s %12.3g %12.3g %7.2f %14.3g %14.3g %7.2f" % (name, seconds, actual, seconds / actual, burst, loop, burst / loop))
+PY
+done

@@ -26,13 +26,16 @@ for f in $scenarios; do
 import json, re, sys
 name, check, summary = sys.argv[1:]
 text = open(check).read()
-m = re.search(r"forecast: ([0-9.e+]+) steps/s \(([0-9.e+]+) particle-steps/s\).*\(([0-9.e+]+) s\)", text)
+rate = re.search(r"forecast: ([0-9.e+-]+) steps/s \(([0-9.e+-]+) particle-steps/s\)", text)
+steps = re.search(r"run: \S+ s = (\d+) steps", text)
+settle = re.search(r"after settling for at most \S+ s = (\d+) steps", text)
 s = json.load(open(summary))
-actual = s["total_wall_time_s"]
-loop = s["this_process"]["particle_steps_per_second"]
-if not m:
+if not rate or not steps:
     print("%-22s no forecast in %s" % (name, check)); sys.exit()
-seconds, burst = float(m.group(3)), float(m.group(2))
+# check's forecast: the time loop's steps and settling's most, at the burst's rate
+seconds = (int(steps.group(1)) + (int(settle.group(1)) if settle else 0)) / float(rate.group(1))
+burst, actual = float(rate.group(2)), s["total_wall_time_s"]
+loop = s["this_process"]["particle_steps_per_second"]
 print("%-22s %12.3g %12.3g %7.2f %14.3g %14.3g %7.2f" % (name, seconds, actual, seconds / actual, burst, loop, burst / loop))
 PY
 done

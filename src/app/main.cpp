@@ -12,6 +12,7 @@
 #include "restart/state_archive.hpp"
 #include "run/check.hpp"
 #include "run/run.hpp"
+#include "scenario/accuracy.hpp"
 #include "scenario/fidelity.hpp"
 #include "scenario/input_error.hpp"
 #include "scenario/scenario.hpp"
@@ -63,17 +64,21 @@ int main(int argc, char** argv) {
                 "with --resume: continue a checkpoint written by another build (warns: the result may then "
                 "differ from an uninterrupted run)");
 
-  std::string fidelity;
-  run->add_option("--fidelity", fidelity,
+  std::string fidelity, accuracy;
+  run->add_option("--accuracy", accuracy,
+                  "the cheapest fidelity level whose measured error band meets these tolerances, e.g. "
+                  "distance=2%,stop_time=20ms (docs/scenario_reference.md)")
+      ->excludes(run->add_option("--fidelity", fidelity,
                   "draft, design or publication: the level's step, grain model, coarse-graining, contact carry and "
-                  "sub-steps for every such key the scenario leaves unset (simulation.fidelity)");
+                  "sub-steps for every such key the scenario leaves unset (simulation.fidelity)"));
 
   CLI::App* check = app.add_subcommand(
       "check", "assemble a scenario's scene without running it: every refusal `run` makes, and the run's cost");
   check->add_option("scenario", scenario, "scenario file (TOML)")->required();
   check->add_option("--set", sets, "override a scenario key (repeatable)");
   check->add_option("--threads", threads, "OpenMP threads for the forecast (default: all cores)");
-  check->add_option("--fidelity", fidelity, "draft, design or publication, as for run");
+  check->add_option("--accuracy", accuracy, "as for run")
+      ->excludes(check->add_option("--fidelity", fidelity, "draft, design or publication, as for run"));
   bool no_forecast = false;
   check->add_flag("--no-forecast", no_forecast, "skip the timed burst of steps behind the wall-time forecast");
 
@@ -87,7 +92,12 @@ int main(int argc, char** argv) {
   sweep->add_flag("--emit-slurm", emit_slurm, "write a Slurm job-array script for the sweep and exit");
   sweep->add_option("--threads", threads, "OpenMP threads per case (default: cores divided among the cases)");
 
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    // --help and --version exit 0; a usage error is bad input like any other: exit 2.
+    return app.exit(e) == 0 ? 0 : 2;
+  }
   try {
     if (sweep->parsed()) {
       const drumroll::sweep::SweepSpec spec = drumroll::sweep::load_sweep(sweep_file);
@@ -106,6 +116,12 @@ int main(int argc, char** argv) {
       return drumroll::sweep::run_sweep(spec, opt, ranks, std::cerr);
     }
     std::vector<drumroll::Override> overrides = parse_overrides(sets);
+    if (!accuracy.empty()) {
+      const drumroll::LevelChoice c =
+          drumroll::choose_level(drumroll::parse_accuracy(accuracy), drumroll::default_bands_file());
+      std::cerr << "drumroll: --accuracy " << accuracy << ": chose " << c.why << "\n";
+      fidelity = c.level;
+    }
     if (!fidelity.empty()) overrides.push_back(fidelity_override(fidelity));
     const drumroll::Scenario s = drumroll::load_scenario(scenario, overrides);
     for (const std::string& w : s.warnings) std::cerr << "drumroll: warning: " << w << "\n";

@@ -1,0 +1,130 @@
+#include "scenario/accuracy.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "scenario/input_error.hpp"
+
+namespace drumroll {
+
+namespace {
+
+// Each quantity's unit in the bands, and the units a request may use with their factor to it.
+struct QuantityUnits {
+  const char* band_unit;
+  std::vector<std::pair<std::string, double>> accepted;
+};
+
+const std::map<std::string, QuantityUnits>& quantities() {
+  static const std::map<std::string, QuantityUnits> q = {
+      {"distance", {"%", {{"%", 1.0}}}},
+      {"dissipated", {"%", {{"%", 1.0}}}},
+      {"stop_time", {"ms", {{"ms", 1.0}, {"s", 1000.0}}}},
+      {"event_1", {"ms", {{"ms", 1.0}, {"s", 1000.0}}}},
+      {"event_2", {"ms", {{"ms", 1.0}, {"s", 1000.0}}}},
+      {"event_3", {"ms", {{"ms", 1.0}, {"s", 1000.0}}}},
+      {"tangential_share", {"absolute", {{"", 1.0}}}},
+  };
+  return q;
+}
+
+[[noreturn]] void refuse(const std::string& part, const std::string& why) {
+  throw InputError("--accuracy " + part + ": " + why);
+}
+
+std::string known_quantities() {
+  std::string s;
+  for (const auto& [name, u] : quantities()) s += (s.empty() ? "" : ", ") + name;
+  return s;
+}
+
+}  // namespace
+
+std::vector<Tolerance> parse_accuracy(const std::string& spec) {
+  std::vector<Tolerance> out;
+  std::stringstream in(spec);
+  std::string part;
+  while (std::getline(in, part, ',')) {
+    const auto eq = part.find('=');
+    if (eq == std::string::npos || eq == 0) refuse(part, "expected quantity=tolerance, e.g. distance=2%");
+    Tolerance t;
+    t.quantity = part.substr(0, eq), t.text = part;
+    const auto q = quantities().find(t.quantity);
+    if (q == quantities().end()) refuse(part, "unknown quantity '" + t.quantity + "' (known: " + known_quantities() + ")");
+    const std::string value = part.substr(eq + 1);
+    char* end = nullptr;
+    const double v = std::strtod(value.c_str(), &end);
+    if (end == value.c_str() || !std::isfinite(v)) refuse(part, "the tolerance is not a number");
+    if (v < 0) refuse(part, "a tolerance cannot be negative");
+    const std::string unit(end);
+    const auto& accepted = q->second.accepted;
+    const auto u = std::find_if(accepted.begin(), accepted.end(), [&](const auto& a) { return a.first == unit; });
+    if (u == accepted.end()) {
+      std::string units;
+      for (const auto& a : accepted) units += (units.empty() ? "" : " or ") + (a.first.empty() ? "no unit" : a.first);
+      refuse(part, "'" + t.quantity + "' takes " + units + (unit.empty() ? "" : ", not '" + unit + "'"));
+    }
+    t.limit = v * u->second;
+    out.push_back(t);
+  }
+  if (out.empty()) refuse("'" + spec + "'", "expected quantity=tolerance, e.g. distance=2%");
+  return out;
+}
+
+LevelChoice choose_level(const std::vector<Tolerance>& request, const std::string& bands_file) {
+  std::ifstream in(bands_file);
+  if (!in)
+    throw InputError("--accuracy: no measured error bands in " + bands_file +
+                     " (run validation/sweeps/fidelity_bands.toml and validation/fidelity_bands.py)");
+  nlohmann::json bands;
+  try {
+    bands = nlohmann::json::parse(in).at("levels");
+  } catch (const std::exception& e) {
+    throw InputError("--accuracy: " + bands_file + " is not a bands file: " + e.what());
+  }
+  struct Candidate {
+    std::string level;
+    double cost;
+    bool meets = true;
+    std::string reached;
+  };
+  std::vector<Candidate> levels;
+  for (const auto& [level, b] : bands.items()) {
+    Candidate c{level, b.value("particle_steps", 0.0)};
+    for (const Tolerance& t : request) {
+      const auto& e = b.at("expected_error");
+      if (!e.contains(t.quantity))
+        throw InputError("--accuracy " + t.text + ": " + bands_file + " has no band for '" + t.quantity + "'");
+      const auto& worst = e[t.quantity].at("worst");
+      std::ostringstream o;
+      if (worst.is_null()) {
+        c.meets = false, o << t.quantity << " not measured";
+      } else {
+        const double w = worst.get<double>();
+        c.meets = c.meets && w <= t.limit;
+        o << t.quantity << " within " << w << " " << quantities().at(t.quantity).band_unit;
+      }
+      c.reached += (c.reached.empty() ? "" : ", ") + o.str();
+    }
+    levels.push_back(c);
+  }
+  std::sort(levels.begin(), levels.end(), [](const Candidate& a, const Candidate& b) { return a.cost < b.cost; });
+  std::string missed;
+  for (const Candidate& c : levels) {
+    if (c.meets)
+      return {c.level, c.level + " (worst seed: " + c.reached + ")" + (missed.empty() ? "" : "; cheaper: " + missed)};
+    missed += (missed.empty() ? "" : "; ") + c.level + " " + c.reached;
+  }
+  std::string spec;
+  for (const Tolerance& t : request) spec += (spec.empty() ? "" : ",") + t.text;
+  throw InputError("--accuracy " + spec + ": no level meets it (" + missed + "; bands: " + bands_file + ")");
+}
+
+std::string default_bands_file() { return DRUMROLL_BANDS_FILE; }
+
+}  // namespace drumroll

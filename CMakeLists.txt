@@ -21,6 +21,11 @@ add_compile_options(-Wno-psabi)
 # Nothing reads errno after a math call; without this GCC keeps every square root a scalar call
 # (to set errno on a negative argument) and will not vectorise a loop that has one.
 add_compile_options(-fno-math-errno)
+# The library is position-independent so the Python module (cmake/python_module.cmake) links the
+# very objects the command line does: the same machine code, so the same results bit for bit.
+# Without semantic interposition GCC inlines and propagates across the library's functions as it
+# does in an executable (-fPIC alone would treat every global function as replaceable).
+add_compile_options(-fno-semantic-interposition)
 
 # Every dependency is a Debian package (scripts/install_deps.sh installs them).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -49,6 +54,7 @@ foreach(o ${DRUMROLL_OPTIONS} ${OpenMP_CXX_FLAGS})
     string(APPEND DRUMROLL_FLAGS " ${o}")
   endif()
 endforeach()
+string(APPEND DRUMROLL_FLAGS " -fPIC")  # drumroll_core's POSITION_INDEPENDENT_CODE, below
 string(REGEX REPLACE " *-march=[^ ]*" "" DRUMROLL_FLAGS "${DRUMROLL_FLAGS}")
 string(STRIP "${DRUMROLL_FLAGS}" DRUMROLL_FLAGS)
 if(NOT "${CMAKE_CXX_FLAGS_${DRUMROLL_BUILD_TYPE}}" MATCHES "-march=")
@@ -84,6 +90,7 @@ file(GLOB_RECURSE DRUMROLL_SOURCES CONFIGURE_DEPENDS
   src/dem/*.cpp src/restart/*.cpp src/io/*.cpp src/scenario/*.cpp src/rigid/*.cpp src/coupling/*.cpp src/run/*.cpp src/sweep/*.cpp)
 add_library(drumroll_core STATIC ${DRUMROLL_SOURCES} ${DRUMROLL_BUILD_ID_CPP})
 add_dependencies(drumroll_core drumroll_build_id)
+set_target_properties(drumroll_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(drumroll_core PUBLIC src ${HDF5_INCLUDE_DIRS})
 target_compile_definitions(drumroll_core PUBLIC DRUMROLL_VERSION="${PROJECT_VERSION}")
 target_link_libraries(drumroll_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX ${HDF5_C_LIBRARIES}
@@ -108,6 +115,7 @@ target_compile_definitions(drumroll_tests PRIVATE
   DRUMROLL_SOURCE_DIR="${CMAKE_SOURCE_DIR}" DRUMROLL_BINARY="$<TARGET_FILE:drumroll>")
 add_dependencies(drumroll_tests drumroll)
 include(${CMAKE_CURRENT_SOURCE_DIR}/tests/tests.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/cmake/python_module.cmake)
 
 file(GLOB DRUMROLL_BENCH CONFIGURE_DEPENDS bench/*.cpp validation/checks/*.cpp)
 foreach(src ${DRUMROLL_BENCH})

@@ -8,6 +8,8 @@ packages=(
   libbullet-dev            # provides bullet-float64.pc: double-precision Bullet
   openmpi-bin libopenmpi-dev   # sweeps over MPI ranks (mpirun)
   python3-h5py python3-matplotlib python3-numpy   # validation plots (run with /usr/bin/python3)
+  pybind11-dev python3-dev   # the Python module (build/python/drumroll*.so)
+  python3-pytest python3-scipy python3-pandas   # its tests (tests/python/) and examples/
 )
 missing=()
 for p in "${packages[@]}"; do

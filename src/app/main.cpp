@@ -95,7 +95,9 @@ int main(int argc, char** argv) {
     if (check->parsed()) {
       drumroll::CheckOptions opt;
       if (no_forecast) opt.burst_seconds = 0;
-      return drumroll::check_scenario(s, opt, std::cout);
+      const drumroll::CheckReport report = drumroll::check_scenario(s, opt, std::cout);
+      drumroll::print_check_report(std::cout, report);
+      return report.exit_code();
     }
     drumroll::RunOptions opt;
     opt.out_dir = out_dir, opt.threads = threads, opt.profile = profile, opt.quiet = quiet;

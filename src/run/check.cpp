@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <ostream>
-#include <sstream>
 
 #include "coupling/motion_factory.hpp"
 #include "run/output_schedule.hpp"
@@ -13,15 +12,6 @@
 namespace drumroll {
 
 namespace {
-
-std::string duration_text(double seconds) {
-  std::ostringstream o;
-  const auto s = static_cast<long long>(std::llround(seconds));
-  if (s >= 3600) o << s / 3600 << " h " << (s % 3600) / 60 << " min";
-  else if (s >= 60) o << s / 60 << " min " << s % 60 << " s";
-  else o << std::max(seconds, 0.0) << " s";
-  return o.str();
-}
 
 struct Burst {
   std::int64_t steps = 0;
@@ -52,47 +42,48 @@ Burst timed_burst(dem::World& world, coupling::ContainerMotion* motion, double s
 
 }  // namespace
 
-int check_scenario(const Scenario& s, const CheckOptions& options, std::ostream& out) {
+CheckReport check_scenario(const Scenario& s, const CheckOptions& options, std::ostream& log) {
+  CheckReport r;
+  r.file = s.file;
   const auto pose = coupling::initial_container_pose(s);
-  Scene scene = assemble_scene(s, pose, out);
+  Scene scene = assemble_scene(s, pose, log);
   dem::World& world = *scene.world;
   const dem::Particles& p = world.particles();
-  std::size_t spheres = 0;
-  double fill = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) spheres += p.props.shape[i] == dem::ShapeKind::Sphere, fill += p.props.mass[i];
-  out << "grains: " << p.size() << " (" << spheres << " spheres, " << p.size() - spheres << " super-quadrics), "
-      << fill * 1e3 << " g\n";
+  r.grains = p.size();
+  for (std::size_t i = 0; i < p.size(); ++i)
+    r.spheres += p.props.shape[i] == dem::ShapeKind::Sphere, r.fill_mass += p.props.mass[i];
+  r.superquadrics = r.grains - r.spheres;
   // Counted first: a frozen fill leaves the DEM world for the container body here.
-  auto motion = coupling::make_container_motion(s, world, scene.container_wall, out);
-  const std::size_t grains = world.particles().size();
+  auto motion = coupling::make_container_motion(s, world, scene.container_wall, log);
+  r.stepped_grains = world.particles().size();
   const OutputSchedule schedule = output_schedule(s, world.dt());
-  for (const std::string& note : schedule.notes) out << "note: " << note << "\n";
-  if (motion && s.motion.mode == "prescribed")  // the free-rolling container has said this itself
-    out << "container: " << motion->mass() << " kg, I = " << motion->inertia() << " kg m^2 about its axis (empty)\n";
-  const std::int64_t settle_steps =
-      scene.needs_settling ? static_cast<std::int64_t>(std::ceil(s.population.settle_time / world.dt())) : 0;
-  const double particle_steps = static_cast<double>(grains) * static_cast<double>(schedule.total_steps + settle_steps);
-  out << "run: " << s.simulation.t_end << " s = " << schedule.total_steps << " steps";
-  if (settle_steps > 0) out << ", after settling for at most " << s.population.settle_time << " s = " << settle_steps << " steps";
-  out << "; " << particle_steps << " particle-steps" << (settle_steps > 0 ? " at most" : "")
-      << (motion && s.stop.end_run ? " (the run ends earlier if the container stops: stop.end_run)" : "") << "\n";
+  r.notes = schedule.notes;
+  if (motion) {
+    r.container = true, r.motion = s.motion.mode;
+    r.container_mass = motion->mass(), r.container_inertia = motion->inertia();
+  }
+  r.dt = world.dt(), r.critical_dt = scene.limits.critical, r.contact_duration = scene.limits.contact_duration;
+  r.t_end = s.simulation.t_end, r.steps = schedule.total_steps;
+  r.settle_steps = scene.needs_settling ? static_cast<std::int64_t>(std::ceil(s.population.settle_time / world.dt())) : 0;
+  r.settle_time = scene.needs_settling ? s.population.settle_time : 0;
+  r.particle_steps = static_cast<double>(r.stepped_grains) * static_cast<double>(r.steps + r.settle_steps);
+  r.may_end_early = motion && s.stop.end_run;
 
-  int code = 0;
-  if (options.burst_seconds > 0 && grains > 0) {
+  if (options.burst_seconds > 0 && r.stepped_grains > 0) {
     const Burst b = timed_burst(world, motion.get(), options.burst_seconds);
     if (b.unstable) {
-      out << "unstable within the first " << b.steps + 2 << " steps: " << b.why << "\n";
-      code = 3;
+      r.unstable = true, r.unstable_why = b.why, r.unstable_within_steps = b.steps + 2;
     } else {
-      const double rate = static_cast<double>(b.steps) / b.seconds;
-      out << "forecast: " << rate << " steps/s (" << rate * static_cast<double>(grains) << " particle-steps/s) on "
-          << omp_get_max_threads() << " threads in a " << b.steps << "-step burst of the scene as assembled"
-          << (scene.needs_settling ? ", before settling (a settled bed has more contacts: a lower bound)" : "")
-          << " -> about " << duration_text(static_cast<double>(schedule.total_steps + settle_steps) / rate) << "\n";
+      CheckForecast f;
+      f.steps = b.steps, f.seconds = b.seconds, f.threads = omp_get_max_threads();
+      f.steps_per_second = static_cast<double>(b.steps) / b.seconds;
+      f.particle_steps_per_second = f.steps_per_second * static_cast<double>(r.stepped_grains);
+      f.run_seconds = static_cast<double>(r.steps + r.settle_steps) / f.steps_per_second;
+      f.lower_bound = scene.needs_settling;
+      r.forecast = f;
     }
   }
-  out << s.file << ": " << (code == 0 ? "ok" : "unstable") << "\n";
-  return code;
+  return r;
 }
 
 }  // namespace drumroll

@@ -3,6 +3,7 @@
 // container motion built, every refusal made), nothing written, and what the run will cost.
 #include <iosfwd>
 
+#include "run/check_report.hpp"
 #include "scenario/scenario.hpp"
 
 namespace drumroll {
@@ -12,7 +13,8 @@ struct CheckOptions {
   double burst_seconds = 0.5;
 };
 
-// Throws InputError as `run` would; returns the exit code (0, or 3 if the burst went unstable).
-int check_scenario(const Scenario& s, const CheckOptions& options, std::ostream& out);
+// Throws InputError as `run` would. `log` receives what the scene says while it is assembled
+// (the grains generated, the step, the container); the report holds the rest.
+CheckReport check_scenario(const Scenario& s, const CheckOptions& options, std::ostream& log);
 
 }  // namespace drumroll

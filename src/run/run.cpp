@@ -31,21 +31,25 @@ extern "C" void on_signal(int sig) { g_signal.store(sig); }
 
 struct SignalGuard {
   using Handler = void (*)(int);
-  Handler old_int, old_term, old_xfsz;
-  SignalGuard() {
+  Handler old_int = SIG_ERR, old_term = SIG_ERR, old_xfsz;
+  explicit SignalGuard(bool catch_signals) {
     g_signal.store(0);
-    old_int = std::signal(SIGINT, on_signal);
-    old_term = std::signal(SIGTERM, on_signal);
+    if (catch_signals) old_int = std::signal(SIGINT, on_signal), old_term = std::signal(SIGTERM, on_signal);
     // A file size limit (ulimit -f) then fails the write with EFBIG, reported like a full disk,
     // instead of killing the run with a core dump.
     old_xfsz = std::signal(SIGXFSZ, SIG_IGN);
   }
   ~SignalGuard() {
-    std::signal(SIGINT, old_int);
-    std::signal(SIGTERM, old_term);
+    if (old_int != SIG_ERR) std::signal(SIGINT, old_int);
+    if (old_term != SIG_ERR) std::signal(SIGTERM, old_term);
     std::signal(SIGXFSZ, old_xfsz);
   }
 };
+
+// Who ended the run early: a signal, or the embedding's monitor (RunOptions::monitor).
+std::string interrupted_by() {
+  return g_signal.load() != 0 ? "by signal " + std::to_string(g_signal.load()) : std::string("by the caller");
+}
 
 // Set-up facts of the original run that a resumed run reports in its summary.
 void save_setup(restart::StateArchive& a, const Scene& scene) {
@@ -110,14 +114,20 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
   std::optional<dem::Particles> resumed_grains;
   if (resume) resumed_grains = dem::restore_particles(resume->state);
   // Signals are caught from here on: settling a paper-sized bed takes half an hour.
-  SignalGuard signals;
+  SignalGuard signals(options.catch_signals);
+  const auto stop_requested = [&](const RunProgress& p) {
+    return g_signal.load() != 0 || (options.monitor && options.monitor(p));
+  };
   Scene scene = assemble_scene(s, pose, info, resumed_grains ? &*resumed_grains : nullptr);
   resumed_grains.reset();
   try {
-    settle_bed(s, scene, info, [] { return g_signal.load() != 0; });
+    settle_bed(s, scene, info, [&] {
+      const dem::World& w = *scene.world;
+      return stop_requested({true, w.time(), s.population.settle_time, w.steps(), 0, w.particles().size()});
+    });
   } catch (const SettlingInterrupted& e) {
     result.status = RunStatus::Interrupted;
-    result.message = "interrupted by signal " + std::to_string(g_signal.load()) + " while settling the bed, at t = " +
+    result.message = "interrupted " + interrupted_by() + " while settling the bed, at t = " +
                      std::to_string(e.time) + " s of at most " + std::to_string(s.population.settle_time) +
                      " s: nothing written, nothing to resume (checkpoints begin with the time loop)";
     log << "drumroll: " << result.message << "\n";
@@ -252,10 +262,10 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
       if (snapshot_every > 0 && k % snapshot_every == 0) snapshot();
       out->flush_if_due();
       progress.update(world.time(), s.simulation.t_end, k, world.particles().size());
-      if (g_signal.load() != 0) {
+      if (g_signal.load() != 0 ||
+          ((k & 63) == 0 && stop_requested({false, world.time(), s.simulation.t_end, k, total_steps, world.particles().size()}))) {
         result.status = RunStatus::Interrupted;
-        result.message = std::string("interrupted by signal ") + std::to_string(g_signal.load()) +
-                         " at t = " + std::to_string(world.time()) + " s";
+        result.message = "interrupted " + interrupted_by() + " at t = " + std::to_string(world.time()) + " s";
         break;
       }
       if (auto why = ended()) {

@@ -7,25 +7,26 @@ the range of x); with stop.amplitude set such a run stops by the rocking criteri
 and its stopping distance is the centre of the swing. A container that rolled off the end of the
 floor ends where it left it (floor.length), with no amplitude.
 
+The sweep is read with drumroll.open_sweep; a case without its folder's results is counted
+without them.
+
 Usage: /usr/bin/python3 validation/fill_table.py SWEEP_DIR   (prints the table)
 """
-import json
 import os
 import sys
 from collections import defaultdict
 
-import h5py
 import numpy as np
+
+sys.path.append(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "build", "python"))  # unless PYTHONPATH has it
+import drumroll  # noqa: E402
 
 
 def main():
-    with open(os.path.join(sys.argv[1], "sweep.json")) as f:
-        cases = json.load(f)["cases"]
     groups = defaultdict(list)
-    for c in cases:
-        try:
-            with open(os.path.join(sys.argv[1], c["name"], "summary.json")) as f:
-                summary = json.load(f)
+    for c, run in drumroll.open_sweep(sys.argv[1]):
+        summary = run.summary if run is not None else None
+        if summary is not None:
             box = summary.get("container", {})
             c["stop_kind"] = summary.get("stop_kind")
             c["final_x_m"], c["final_speed"] = box.get("final_x"), box.get("final_speed")
@@ -37,12 +38,9 @@ def main():
                 c["centre_m"] = summary["stopping_distance_m"]
                 c["amplitude_m"] = summary.get("rocking_amplitude_m") or 0.0
             else:
-                with h5py.File(os.path.join(sys.argv[1], c["name"], "run.h5"), "r") as f:
-                    t, x = f["/series/t"][:], f["/series/container_x"][:]
+                t, x = run.series["t"], run.series["container_x"]
                 last = t > t[-1] - 1.0
                 c["centre_m"], c["amplitude_m"] = float(np.mean(x[last])), float(np.ptp(x[last]) / 2)
-        except OSError:
-            pass
         groups[(c["particles.count"], c["contact.friction"])].append(c)
     print("| grains | friction | stopped | stopping distance [m] | stop time [s] | where it ends [m] | "
           "rocking amplitude [m] | dissipated [J] | tangential share | wall time [s] |")

@@ -10,7 +10,8 @@ Panels, top to bottom:
       with optional vertical event markers (--events)
   (d) cumulative dissipated energy: normal, tangential and, if present, rigid
 
-Reads RUN_DIR/run.h5 (group /series) and, if present, RUN_DIR/summary.json.
+Reads RUN_DIR/run.h5 (group /series) and, if present, RUN_DIR/summary.json, with
+drumroll.open (a run still going is plotted as far as it has got).
 
 Usage:
   /usr/bin/python3 validation/plot_run.py RUN_DIR [--out PNG] [--events 0.34 0.54 0.79]
@@ -18,28 +19,17 @@ Usage:
 The default output is RUN_DIR/run.png.
 """
 import argparse
-import json
 import os
+import sys
 
-import h5py
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-
-def load_summary(run_dir):
-    path = os.path.join(run_dir, "summary.json")
-    if not os.path.exists(path):
-        return {}
-    with open(path) as f:
-        return json.load(f)
-
-
-def load_series(run_dir):
-    with h5py.File(os.path.join(run_dir, "run.h5"), "r") as f:
-        return {name: np.asarray(ds[()]) for name, ds in f["series"].items()}
+sys.path.append(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "build", "python"))  # unless PYTHONPATH has it
+import drumroll  # noqa: E402
 
 
 def title_for(summary, run_dir):
@@ -60,8 +50,9 @@ def main():
                         help="times [s] to mark with vertical lines")
     args = parser.parse_args()
 
-    s = load_series(args.run_dir)
-    summary = load_summary(args.run_dir)
+    run = drumroll.open(args.run_dir)
+    s = run.series
+    summary = run.summary or {}
     t = s["t"]
     has_container = "container_x" in s
     r_outer = (summary.get("container") or {}).get("outer_radius", 0.04)

@@ -17,11 +17,13 @@ import os
 import subprocess
 import sys
 
-import h5py
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import timeline_report  # noqa: E402
+
+sys.path.append(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "build", "python"))  # unless PYTHONPATH has it
+import drumroll  # noqa: E402
 
 SEED_EVENTS = (0.34, 0.54, 0.78)  # the seed's 790 ms event: the nearest 20 ms snapshot
 COLORS = ("dissipation_normal", "dissipation_tangential")
@@ -35,23 +37,22 @@ def main():
     run = os.path.normpath(args.run_dir)
     out = args.out or os.path.dirname(run)
     mode = os.path.basename(run)
-    with h5py.File(os.path.join(run, "run.h5"), "r") as h5:
-        series = {k: h5["series"][k][()] for k in ("t", "dissipation_power_normal", "dissipation_power_tangential")}
-        names = sorted(h5["snapshots"])
-        times = np.array([float(h5["snapshots"][n].attrs["time"]) for n in names])
-        wanted = [("event", t) for t in SEED_EVENTS] + [("peak", t) for t in timeline_report.peaks(series)]
-        jobs = []
-        for kind, when in wanted:
-            k = int(np.argmin(np.abs(times - when)))
-            if abs(times[k] - when) > 0.011:  # a run still going, or snapshots not every 20 ms
-                print("%s: no snapshot within 11 ms of %.3f s; skipped" % (run, when))
-                continue
-            g = h5["snapshots"][names[k]]
-            rates = np.concatenate([g["dissipation_rate_normal"][()], g["dissipation_rate_tangential"][()]])
-            vmax = float(np.percentile(rates, 99))
-            if vmax <= 0:
-                vmax = float(rates.max()) if rates.max() > 0 else 1.0
-            jobs.append((kind, when, k, vmax))
+    results = drumroll.open(run)
+    series = results.series
+    times = results.snapshots.times
+    wanted = [("event", t) for t in SEED_EVENTS] + [("peak", t) for t in timeline_report.peaks(series)]
+    jobs = []
+    for kind, when in wanted:
+        k = int(np.argmin(np.abs(times - when)))
+        if abs(times[k] - when) > 0.011:  # a run still going, or snapshots not every 20 ms
+            print("%s: no snapshot within 11 ms of %.3f s; skipped" % (run, when))
+            continue
+        g = results.snapshots[k]
+        rates = np.concatenate([g["dissipation_rate_normal"], g["dissipation_rate_tangential"]])
+        vmax = float(np.percentile(rates, 99))
+        if vmax <= 0:
+            vmax = float(rates.max()) if rates.max() > 0 else 1.0
+        jobs.append((kind, when, k, vmax))
     render = os.path.join(os.path.dirname(os.path.abspath(__file__)), "render_snapshot.py")
     for kind, when, k, vmax in jobs:
         for color in COLORS:

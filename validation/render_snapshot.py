@@ -22,10 +22,9 @@ per-grain rates for dissipation_*.  Default output: RUN_DIR/snapshot_<which>_<co
 (or RUN_DIR/strip_<color>.png with --all).
 """
 import argparse
-import json
 import os
+import sys
 
-import h5py
 import matplotlib
 
 matplotlib.use("Agg")
@@ -34,6 +33,9 @@ import numpy as np  # noqa: E402
 from matplotlib.collections import EllipseCollection  # noqa: E402
 from matplotlib.patches import Circle  # noqa: E402
 from mpl_toolkits.axes_grid1 import make_axes_locatable  # noqa: E402
+
+sys.path.append(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "build", "python"))  # unless PYTHONPATH has it
+import drumroll  # noqa: E402
 
 COLOR_FIELDS = {
     "speed": ("speed", "speed [m/s]"),
@@ -44,15 +46,14 @@ COLOR_FIELDS = {
 HALF_WINDOW = 0.06  # m, half-width of the single-snapshot view
 
 
-def load_frames(h5):
-    """All snapshot groups (sorted) followed by /final, as (label, time, group)."""
-    frames = []
-    if "snapshots" in h5:
-        for name in sorted(h5["snapshots"]):
-            g = h5["snapshots"][name]
-            frames.append((name, float(g.attrs["time"]), g))
-    if "final" in h5:
-        frames.append(("final", float(h5["final"].attrs["time"]), h5["final"]))
+def load_frames(run):
+    """All snapshots (in order) followed by /final, as (label, time, read) with read() giving
+    the drumroll.Snapshot; only the frames drawn are read."""
+    snaps = run.snapshots
+    frames = [(name.rsplit("/", 1)[1], float(t), lambda i=i: snaps[i])
+              for i, (name, t) in enumerate(zip(snaps.names, snaps.times))]
+    if run.final is not None:
+        frames.append(("final", run.final.time, lambda: run.final))
     return frames
 
 
@@ -73,13 +74,11 @@ def pick_frames(frames, args):
                          f"in [-{len(snaps)}, {len(snaps) - 1}]")
 
 
-def container_state(h5, time):
+def container_state(series, time):
     """Interpolated (x, y, angle) of the container axis, or None without a container."""
-    s = h5["series"]
-    if "container_x" not in s:
+    if "container_x" not in series:
         return None
-    t = s["t"][()]
-    return tuple(np.interp(time, t, s[k][()])
+    return tuple(np.interp(time, series["t"], series[k])
                  for k in ("container_x", "container_y", "container_angle"))
 
 
@@ -99,23 +98,21 @@ def main():
     parser.add_argument("--out", help="output PNG")
     args = parser.parse_args()
 
-    summary = {}
-    summary_path = os.path.join(args.run_dir, "summary.json")
-    if os.path.exists(summary_path):
-        with open(summary_path) as f:
-            summary = json.load(f)
+    run = drumroll.open(args.run_dir)
+    summary = run.summary or {}
     cont = summary.get("container") or {}
     r_inner = cont.get("inner_radius", 0.0375)
     r_outer = cont.get("outer_radius", 0.04)
     ramp_angle = np.radians(cont.get("ramp_angle_deg", 0.0))
     field, label = COLOR_FIELDS[args.color]
 
-    with h5py.File(os.path.join(args.run_dir, "run.h5"), "r") as h5:
-        chosen = pick_frames(load_frames(h5), args)
-        # Per frame: time, container state, positions, radii, colour values.
-        frames = [(name, time, container_state(h5, time), g["position"][()],
-                   g["half_axes"][()].mean(axis=1), g[field][()])
-                  for name, time, g in chosen]
+    chosen = pick_frames(load_frames(run), args)
+    # Per frame: time, container state, positions, radii, colour values.
+    frames = []
+    for name, time, read in chosen:
+        g = read()
+        frames.append((name, time, container_state(run.series, time), g["position"],
+                       g["half_axes"].mean(axis=1), g[field]))
 
     vmax = args.vmax
     if vmax is None:

@@ -1,11 +1,16 @@
 #!/usr/bin/python3
 """The damper designer's curve from a fill x friction sweep: stopping distance against the fill's
 mass, one line per grain friction, mean and standard deviation over the seeds; containers that did
-not stop are drawn where they ended, open and marked.
+not stop are drawn where they ended, open and marked (validation/studies/stopping_distance.md).
 
-Usage: /usr/bin/python3 validation/plot_stopping_curve.py SWEEP_DIR   (writes SWEEP_DIR/stopping_curve.png)
+The sweep's folder is read with drumroll.open_sweep: its table, and each case's run folder (here
+its summary: the fill's mass, where it stopped or ended). A case without a run folder is left out.
+
+    ./build/drumroll sweep validation/sweeps/stopping_calibrated.toml   # the study's sweep, ~15 min
+    /usr/bin/python3 examples/stopping_curve.py validation/report/stopping_calibrated
+
+Usage: /usr/bin/python3 examples/stopping_curve.py SWEEP_DIR   (writes SWEEP_DIR/stopping_curve.png)
 """
-import json
 import os
 import sys
 from collections import defaultdict
@@ -13,18 +18,21 @@ from collections import defaultdict
 import matplotlib
 
 matplotlib.use("Agg")
-import matplotlib.pyplot as plt
-import numpy as np
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+sys.path.append(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "build", "python"))  # unless PYTHONPATH has it
+import drumroll  # noqa: E402
 
 
 def main():
     root = sys.argv[1]
-    with open(os.path.join(root, "sweep.json")) as f:
-        cases = json.load(f)["cases"]
     lines = defaultdict(lambda: defaultdict(list))  # friction -> fill mass [g] -> (distance, stopped)
-    for c in cases:
-        with open(os.path.join(root, c["name"], "summary.json")) as f:
-            s = json.load(f)
+    for c, run in drumroll.open_sweep(root):
+        if run is None or run.summary is None:
+            print(f"{root}: {c['name']} has no results; left out", file=sys.stderr)
+            continue
+        s = run.summary
         mass = 1e3 * s.get("population", {}).get("mass", 0.0)
         stopped = s.get("stopping_distance_m") is not None
         where = s["stopping_distance_m"] if stopped else s["container"]["final_x"]

@@ -17,7 +17,9 @@ endif()
 
 set(DRUMROLL_PY_DIR ${CMAKE_BINARY_DIR}/python/drumroll)
 file(GLOB DRUMROLL_PY_BINDINGS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/python/*.cpp)
-pybind11_add_module(drumroll_py ${DRUMROLL_PY_BINDINGS})
+# NO_EXTRAS: no link-time optimisation (it would only reach the bindings, not the library, and
+# warns on every build) and no stripping.
+pybind11_add_module(drumroll_py NO_EXTRAS ${DRUMROLL_PY_BINDINGS})
 target_link_libraries(drumroll_py PRIVATE drumroll_core)
 set_target_properties(drumroll_py PROPERTIES OUTPUT_NAME _core LIBRARY_OUTPUT_DIRECTORY ${DRUMROLL_PY_DIR})
 

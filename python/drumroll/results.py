@@ -149,7 +149,8 @@ class Result:
     - ``dir``: the folder.
     - ``status``: "completed", "stopped" (the container stopped, or rolled off the floor),
       "unstable", "interrupted", or None while summary.json is not yet written (a run in
-      progress, or one killed before its end).
+      progress, or one killed before its end; a resumed run in progress shows the status its
+      previous part ended with).
     - ``message``: why the run ended (summary.json), "" if unknown.
     - ``summary``: summary.json as a dict (SI units: keys end in _s, _m; see README "Outputs"),
       or None before it is written.

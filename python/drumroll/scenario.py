@@ -55,7 +55,8 @@ class Scenario:
         [kg], container_inertia [kg m^2], dt and critical_dt [s], fraction_of_critical, steps,
         settle_steps, particle_steps, and with ``forecast`` a CheckForecast from a timed burst of
         ``burst_seconds`` [s] of wall time (steps_per_second, run_seconds [s]). str() of it is
-        the command line's text. Raises drumroll.InputError as the run would.
+        the command line's text. Raises drumroll.InputError as the run would. The GIL is
+        released meanwhile; a Ctrl-C takes effect once it has returned.
         """
         return _core.check(self._core, threads or 0, burst_seconds if forecast else 0.0)
 

@@ -29,9 +29,10 @@ struct RunOptions {
   // SIGINT and SIGTERM end the run cleanly (the command line); an embedding with handlers of its
   // own (Python) keeps them and stops the run through `monitor` instead.
   bool catch_signals = true;
-  // Called every 64 steps of the time loop and every 2 ms of simulated settling, from the thread that runs the
-  // scenario; returning true ends the run as a signal does (with a checkpoint in the time loop).
-  // It decides itself how often to do real work (Python: look at its signals, call a callback).
+  // Called every 64 steps of the time loop and every 2 ms of simulated settling, from the thread
+  // that runs the scenario; returning true ends the run as a signal does (with a checkpoint in
+  // the time loop). It decides itself how often to do real work (Python: look at its signals,
+  // call a callback).
   std::function<bool(const RunProgress&)> monitor;
 };
 

@@ -61,10 +61,11 @@ def test_a_value_python_cannot_write_as_toml_is_a_type_error():
 
 def test_set_values_are_the_command_lines_toml():
     given = {"contact.friction": 0.3, "particles.count": 150, "motion.substeps": 2, "stop.end_run": False,
-             "simulation.gravity": [0.0, -9.81, 0], "motion.mode": "free", "stop.speed": 5e-05}
+             "simulation.gravity": [0.0, -9.81, 0], "motion.mode": "free", "stop.speed": 5e-05,
+             "particles.save_settled": "2009"}  # a string that would read as a number unquoted
     as_typed = [("contact.friction", "0.3"), ("particles.count", "150"), ("motion.substeps", "2"),
                 ("stop.end_run", "false"), ("simulation.gravity", "[0.0, -9.81, 0]"), ("motion.mode", '"free"'),
-                ("stop.speed", "5e-5")]
+                ("stop.speed", "5e-5"), ("particles.save_settled", '"2009"')]
     s = drumroll.Scenario.load(QUICK, set=given)
     assert s.keys == dict(drumroll._core.load_scenario(QUICK, as_typed).state_keys)
     assert s.keys["particles.count"] == "150" and s.set == given

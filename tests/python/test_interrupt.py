@@ -2,7 +2,7 @@
 the run resumed from it ends bit for bit where the uninterrupted run (the command line's) ends:
 whether the KeyboardInterrupt is raised in the progress callback or a real SIGINT arrives while
 the run steps with the GIL released. Another exception from the callback also stops it cleanly
-and is raised as itself."""
+and is raised as itself; the command line resumes what the module checkpointed."""
 import os
 import signal
 import threading
@@ -11,7 +11,7 @@ import time
 import pytest
 
 import drumroll
-from conftest import QUICK, TINY, assert_same_run
+from conftest import QUICK, TINY, assert_same_run, cli_sets, run_cli
 
 
 def scenario():
@@ -54,24 +54,32 @@ def test_sigint_while_the_run_steps_stops_it_with_a_checkpoint_and_it_resumes(cl
     presser = threading.Thread(target=press_ctrl_c)
     presser.start()
     try:
-        with pytest.raises(drumroll.RunInterrupted) as e:
-            drumroll.run(scenario(), out=out, threads=2)
+        drumroll.run(scenario(), out=out, threads=2)
+        pytest.fail("the run ended without seeing Ctrl-C")
+    except drumroll.RunInterrupted as interrupted:
+        e = interrupted
+    except KeyboardInterrupt:
+        pytest.fail("Ctrl-C was not seen while the run stepped: Python raised it once the run had ended")
     finally:
         presser.join()
-    r = e.value.result
+    r = e.result
     assert r.status == "interrupted" and r.summary["t_end"] < 0.3
-    assert "resume=True" in str(e.value)
-    drumroll.run(scenario(), out=out, resume=True, threads=1)
+    assert "resume=True" in str(e)
+    resumed = drumroll.run(scenario(), out=out, resume=True, threads=1)
+    assert resumed.summary["resumed_at_s"] == [r.summary["t_end"]]
     assert_same_run(cli_run, out)
 
 
-def test_another_exception_from_the_callback_stops_cleanly_and_is_raised_as_itself(tmp_path):
+def test_another_exception_from_the_callback_stops_cleanly_and_the_command_line_resumes_it(cli_run, tmp_path):
     out = tmp_path / "run"
     with pytest.raises(ZeroDivisionError) as e:
         drumroll.run(scenario(), out=out, threads=1, progress=interrupt_at(0.05, ZeroDivisionError),
                      progress_every=0)
     assert any("stopped cleanly" in n for n in e.value.__notes__)
     assert (out / "checkpoint.h5").exists() and drumroll.open(out).status == "interrupted"
+    # One build identity: the command line continues a checkpoint the module wrote.
+    run_cli(["run", QUICK, *cli_sets(TINY), "--resume", str(out), "--quiet", "--threads", "1"])
+    assert_same_run(cli_run, out)
 
 
 def test_an_interrupt_while_the_bed_settles_writes_nothing(tmp_path):

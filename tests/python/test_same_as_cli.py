@@ -25,6 +25,8 @@ def test_result_arrays_are_run_h5s(cli_run):
     assert len(r.container["t"]) == r.summary["steps"] + 1  # every step and t = 0
     assert len(r.snapshots) == 4  # t = 0, 0.1, 0.2, 0.3
     np.testing.assert_allclose(r.snapshots.times, [0, 0.1, 0.2, 0.3], atol=1e-4)
+    nearest = [r.snapshots.at(t).name[-1] for t in (-1, 0.04, 0.11, 0.19, 5)]
+    assert nearest == ["0", "0", "1", "2", "3"]  # the snapshot nearest in time
     snap = r.snapshots.at(0.19)
     assert snap.name == "/snapshots/000002" and snap.count == 150
     assert snap["position"].shape == (150, 3) and snap["speed"].shape == (150,)

@@ -43,8 +43,9 @@ def test_a_scene_refused_before_its_first_step_raises_from_check_and_run(tmp_pat
 
 def test_resuming_without_a_checkpoint_is_a_checkpoint_error(tmp_path):
     s = drumroll.Scenario.load(QUICK, set=TINY)
-    with pytest.raises(drumroll.CheckpointError, match="checkpoint.h5"):
+    with pytest.raises(drumroll.CheckpointError, match="checkpoint.h5") as e:
         drumroll.run(s, out=tmp_path, resume=True, threads=1)
+    assert isinstance(e.value, RuntimeError) and isinstance(e.value, drumroll.Error)
 
 
 def test_an_output_folder_that_cannot_be_made_is_a_write_error():

@@ -12,9 +12,10 @@ where stop time - target changes sign. Each evaluation is a full run into its ow
 
     /usr/bin/python3 examples/calibrate_ramp_angle.py [--target 1.45] [--lo 10] [--hi 20] [--xtol 0.05]
 
-The stop time is a DEM result, not a smooth function of the angle (where the fill's last slosh
-ends moves by steps), so the answer is one angle that meets the target within the stop time's own
-scatter, and --xtol below about 0.05 deg buys nothing.
+The stop time is a DEM result, not a smooth function of the angle: where the fill's last slosh
+ends moves in jumps (with the defaults it jumps from 1.426 s to 1.466 s between 17.12 and
+17.16 deg), and brentq then ends at the jump, meeting the target to within it (8 runs, half a
+minute on 2 cores). A tighter --xtol buys nothing there.
 """
 import argparse
 import os

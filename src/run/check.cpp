@@ -4,22 +4,12 @@
 
 #include <cmath>
 #include <ostream>
-#include <sstream>
 
 #include "run/run_scene.hpp"
 
 namespace drumroll {
 
 namespace {
-
-std::string duration_text(double seconds) {
-  std::ostringstream o;
-  const auto s = static_cast<long long>(std::llround(seconds));
-  if (s >= 3600) o << s / 3600 << " h " << (s % 3600) / 60 << " min";
-  else if (s >= 60) o << s / 60 << " min " << s % 60 << " s";
-  else o << std::max(seconds, 0.0) << " s";
-  return o.str();
-}
 
 struct Burst {
   std::int64_t steps = 0;
@@ -50,42 +40,44 @@ Burst timed_burst(dem::World& world, coupling::ContainerMotion* motion, double s
 
 }  // namespace
 
-int check_scenario(const Scenario& s, const CheckOptions& options, std::ostream& out) {
-  RunScene rs = prepare_scene(s, {nullptr, false, {}}, out);  // as `run` prepares it, but for settling
+CheckReport check_scenario(const Scenario& s, const CheckOptions& options, std::ostream& log) {
+  CheckReport r;
+  r.file = s.file;
+  RunScene rs = prepare_scene(s, {nullptr, false, {}}, log);  // as `run` prepares it, but for settling
   dem::World& world = *rs.scene.world;
   const Scene& scene = rs.scene;
   const OutputSchedule& schedule = rs.schedule;
   coupling::ContainerMotion* motion = rs.motion.get();
-  out << "grains: " << rs.fill.grains << " (" << rs.fill.spheres << " spheres, " << rs.fill.grains - rs.fill.spheres
-      << " super-quadrics), " << rs.fill.mass * 1e3 << " g\n";
-  const std::size_t grains = world.particles().size();  // a frozen fill has left the DEM world
-  for (const std::string& note : schedule.notes) out << "note: " << note << "\n";
-  if (motion && s.motion.mode == "prescribed")  // the free-rolling container has said this itself
-    out << "container: " << motion->mass() << " kg, I = " << motion->inertia() << " kg m^2 about its axis (empty)\n";
-  const std::int64_t settle_steps =
-      scene.needs_settling ? static_cast<std::int64_t>(std::ceil(s.population.settle_time / world.dt())) : 0;
-  const double particle_steps = static_cast<double>(grains) * static_cast<double>(schedule.total_steps + settle_steps);
-  out << "run: " << s.simulation.t_end << " s = " << schedule.total_steps << " steps";
-  if (settle_steps > 0) out << ", after settling for at most " << s.population.settle_time << " s = " << settle_steps << " steps";
-  out << "; " << particle_steps << " particle-steps" << (settle_steps > 0 ? " at most" : "")
-      << (motion && s.stop.end_run ? " (the run ends earlier if the container stops: stop.end_run)" : "") << "\n";
+  r.grains = rs.fill.grains, r.spheres = rs.fill.spheres, r.fill_mass = rs.fill.mass;
+  r.superquadrics = r.grains - r.spheres;
+  r.stepped_grains = world.particles().size();  // a frozen fill has left the DEM world
+  r.notes = schedule.notes;
+  if (motion) {
+    r.container = true, r.motion = s.motion.mode;
+    r.container_mass = motion->mass(), r.container_inertia = motion->inertia();
+  }
+  r.dt = world.dt(), r.critical_dt = scene.limits.critical, r.contact_duration = scene.limits.contact_duration;
+  r.t_end = s.simulation.t_end, r.steps = schedule.total_steps;
+  r.settle_steps = scene.needs_settling ? static_cast<std::int64_t>(std::ceil(s.population.settle_time / world.dt())) : 0;
+  r.settle_time = scene.needs_settling ? s.population.settle_time : 0;
+  r.particle_steps = static_cast<double>(r.stepped_grains) * static_cast<double>(r.steps + r.settle_steps);
+  r.may_end_early = motion && s.stop.end_run;
 
-  int code = 0;
-  if (options.burst_seconds > 0 && grains > 0) {
+  if (options.burst_seconds > 0 && r.stepped_grains > 0) {
     const Burst b = timed_burst(world, motion, options.burst_seconds);
     if (b.unstable) {
-      out << "unstable within the first " << b.steps + 2 << " steps: " << b.why << "\n";
-      code = 3;
+      r.unstable = true, r.unstable_why = b.why, r.unstable_within_steps = b.steps + 2;
     } else {
-      const double rate = static_cast<double>(b.steps) / b.seconds;
-      out << "forecast: " << rate << " steps/s (" << rate * static_cast<double>(grains) << " particle-steps/s) on "
-          << omp_get_max_threads() << " threads in a " << b.steps << "-step burst of the scene as assembled"
-          << (scene.needs_settling ? ", before settling (a settled bed has more contacts: a lower bound)" : "")
-          << " -> about " << duration_text(static_cast<double>(schedule.total_steps + settle_steps) / rate) << "\n";
+      CheckForecast f;
+      f.steps = b.steps, f.seconds = b.seconds, f.threads = omp_get_max_threads();
+      f.steps_per_second = static_cast<double>(b.steps) / b.seconds;
+      f.particle_steps_per_second = f.steps_per_second * static_cast<double>(r.stepped_grains);
+      f.run_seconds = static_cast<double>(r.steps + r.settle_steps) / f.steps_per_second;
+      f.lower_bound = scene.needs_settling;
+      r.forecast = f;
     }
   }
-  out << s.file << ": " << (code == 0 ? "ok" : "unstable") << "\n";
-  return code;
+  return r;
 }
 
 }  // namespace drumroll

@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <csignal>
+#include <functional>
 #include <iostream>
 #include <sstream>
 
@@ -21,27 +22,33 @@ extern "C" void on_signal(int sig) { g_signal.store(sig); }
 
 struct SignalGuard {
   using Handler = void (*)(int);
-  Handler old_int, old_term, old_xfsz;
-  SignalGuard() {
+  Handler old_int = SIG_ERR, old_term = SIG_ERR, old_xfsz;
+  explicit SignalGuard(bool catch_signals) {
     g_signal.store(0);
-    old_int = std::signal(SIGINT, on_signal);
-    old_term = std::signal(SIGTERM, on_signal);
+    if (catch_signals) old_int = std::signal(SIGINT, on_signal), old_term = std::signal(SIGTERM, on_signal);
     // A file size limit (ulimit -f) then fails the write with EFBIG, reported like a full disk,
     // instead of killing the run with a core dump.
     old_xfsz = std::signal(SIGXFSZ, SIG_IGN);
   }
   ~SignalGuard() {
-    std::signal(SIGINT, old_int);
-    std::signal(SIGTERM, old_term);
+    if (old_int != SIG_ERR) std::signal(SIGINT, old_int);
+    if (old_term != SIG_ERR) std::signal(SIGTERM, old_term);
     std::signal(SIGXFSZ, old_xfsz);
   }
 };
+
+// Who ended the run early: a signal, or the embedding's monitor (RunOptions::monitor).
+std::string interrupted_by() {
+  return g_signal.load() != 0 ? "by signal " + std::to_string(g_signal.load()) : std::string("by the caller");
+}
+
+using StopRequested = std::function<bool(const RunProgress&)>;
 
 RunResult interrupted_while_settling(const Scenario& s, const std::string& out_dir, double t) {
   RunResult r;
   r.out_dir = out_dir;
   r.status = RunStatus::Interrupted;
-  r.message = "interrupted by signal " + std::to_string(g_signal.load()) + " while settling the bed, at t = " +
+  r.message = "interrupted " + interrupted_by() + " while settling the bed, at t = " +
               std::to_string(t) + " s of at most " + std::to_string(s.population.settle_time) +
               " s: nothing written, nothing to resume (checkpoints begin with the time loop)";
   return r;
@@ -50,7 +57,8 @@ RunResult interrupted_while_settling(const Scenario& s, const std::string& out_d
 // Velocity Verlet steps of the grains with the container moved around each, until t_end, a
 // signal, instability, or the container's stop; the recorder samples and checkpoints between.
 // Returns why the run went unstable, if it did.
-std::optional<std::string> time_loop(const RunScene& rs, RunRecorder& recorder, RunResult& result) {
+std::optional<std::string> time_loop(const Scenario& s, const RunScene& rs, RunRecorder& recorder,
+                                     const StopRequested& stop_requested, RunResult& result) {
   dem::World& world = *rs.scene.world;
   coupling::ContainerMotion* motion = rs.motion.get();
   std::optional<std::string> trouble = recorder.unstable_at_start();
@@ -67,10 +75,12 @@ std::optional<std::string> time_loop(const RunScene& rs, RunRecorder& recorder, 
         motion->after_step(world);
       }
       trouble = recorder.after_step();
-      if (g_signal.load() != 0) {
+      const std::int64_t k = world.steps();
+      if (g_signal.load() != 0 ||
+          ((k & 63) == 0 &&
+           stop_requested({false, world.time(), s.simulation.t_end, k, rs.schedule.total_steps, world.particles().size()}))) {
         result.status = RunStatus::Interrupted;
-        result.message = "interrupted by signal " + std::to_string(g_signal.load()) + " at t = " +
-                         std::to_string(world.time()) + " s";
+        result.message = "interrupted " + interrupted_by() + " at t = " + std::to_string(world.time()) + " s";
         break;
       }
       if (auto why = recorder.ended()) {
@@ -100,11 +110,17 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
   info << "drumroll " << DRUMROLL_VERSION << ": " << s.file << " -> " << start.out_dir << " ("
        << omp_get_max_threads() << " threads)\n";
   // Signals are caught from here on: settling a paper-sized bed takes half an hour.
-  SignalGuard signals;
+  SignalGuard signals(options.catch_signals);
+  const StopRequested stop_requested = [&](const RunProgress& p) {
+    return g_signal.load() != 0 || (options.monitor && options.monitor(p));
+  };
   // 2. The scene: walls, grains, world, the bed settled, the container motion, the schedule.
   RunScene rs;
+  const auto settling_stop = [&](const dem::World& w) {
+    return stop_requested({true, w.time(), s.population.settle_time, w.steps(), 0, w.particles().size()});
+  };
   try {
-    rs = prepare_scene(s, {start.state(), true, [] { return g_signal.load() != 0; }}, info);
+    rs = prepare_scene(s, {start.state(), true, settling_stop}, info);
   } catch (const SettlingInterrupted& e) {
     RunResult r = interrupted_while_settling(s, start.out_dir, e.time);
     log << "drumroll: " << r.message << "\n";
@@ -116,7 +132,7 @@ RunResult run_scenario(const Scenario& s, const RunOptions& options) {
   // 4. The time loop, and 5. the results.
   RunResult result;
   result.out_dir = start.out_dir;
-  const std::optional<std::string> trouble = time_loop(rs, recorder, result);
+  const std::optional<std::string> trouble = time_loop(s, rs, recorder, stop_requested, result);
   recorder.finish(result, trouble);
   return result;
 }

@@ -15,7 +15,12 @@ RunScene prepare_scene(const Scenario& s, const SceneStart& start, std::ostream&
     r.scene = assemble_scene(s, pose, log, &grains);
   } else {
     r.scene = assemble_scene(s, pose, log);
-    if (start.settle) settle_bed(s, r.scene, log, start.interrupted);
+    if (start.settle) {
+      const dem::World& world = *r.scene.world;
+      std::function<bool()> interrupted;
+      if (start.interrupted) interrupted = [&] { return start.interrupted(world); };
+      settle_bed(s, r.scene, log, interrupted);
+    }
   }
   dem::World& world = *r.scene.world;
   const dem::Particles& p = world.particles();

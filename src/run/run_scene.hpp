@@ -32,7 +32,7 @@ struct SceneStart {
   // to restore (World::restore_state) before stepping.
   const restart::StateArchive* checkpoint = nullptr;
   bool settle = true;                  // settle a generated bed (settle_bed)
-  std::function<bool()> interrupted;   // polled while settling (SettlingInterrupted)
+  std::function<bool(const dem::World&)> interrupted;  // polled while settling (SettlingInterrupted)
 };
 
 // Throws InputError for every refusal of the scene `run` makes before its first step.

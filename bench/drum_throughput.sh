@@ -2,12 +2,13 @@
 # Throughput of the rotating-drum benchmark scene (scenarios/bench_drum.toml): 50 000 spheres,
 # r = 0.6 mm, k_n = 600 N/m, e = 0.75, mu = 0.7, dt = 5 us, drum R = 37.5 mm, L = 200 mm at
 # 20 rad/s, timed over 10 000 steps after the bed has settled. drumroll with its analytic
-# cylinder and with the same triangle mesh LIGGGHTS uses; LIGGGHTS 3.8 (Debian package
-# `liggghts`) serial and with `mpirun -np 2`, from ../shared/peers/liggghts_drum.
+# cylinder and with the same triangle mesh LIGGGHTS uses; LIGGGHTS built from source with the
+# same compiler and flags (the anchor; built once into build/liggghts/, 20-30 min) and Debian's
+# package, serial and with `mpirun -np 2`, on ../shared/peers/liggghts_drum's input.
 # This VM's speed swings by up to 2x from one spell to the next, and LIGGGHTS and drumroll are
 # hit differently, so the 2-core comparison goes in ROUNDS rounds (default 3), each running
-# drumroll (analytic, mesh) and LIGGGHTS with 2 ranks back to back; the ratios are per round,
-# and their median is the result. Serial runs go once. About 12 minutes with ROUNDS=3.
+# drumroll (analytic, mesh) and both LIGGGHTS builds with 2 ranks back to back; the ratios are
+# per round, and their median is the result. Serial runs go once. About 20 minutes with ROUNDS=3.
 #   bash bench/drum_throughput.sh            # everything
 #   ROUNDS=1 bash bench/drum_throughput.sh
 #   SKIP_LIGGGHTS=1 bash bench/drum_throughput.sh
@@ -39,42 +40,50 @@ drum() {  # variant threads tag
     --set particles.from="\"$out/drum_settled.h5\"" --set "$wall"
   pss $out/drum_$3
 }
+# The peer: LIGGGHTS-PUBLIC built from source with drumroll's compiler and flags
+# (../shared/peers/liggghts_src/build.sh: -O3 -march=native -funroll-loops; 20-30 min once,
+# cached in build/liggghts/), and Debian's package (generic x86-64, -O2) as a second column.
+lmp_source=$PWD/build/liggghts/lmp_fast
 if [ -z "${SKIP_LIGGGHTS:-}" ]; then
+  [ -x $lmp_source ] || { echo "building LIGGGHTS from source into build/liggghts/ (once, 20-30 min)" >&2;
+                          bash ../shared/peers/liggghts_src/build.sh build/liggghts >&2; }
   command -v liggghts >/dev/null || { echo "installing liggghts" >&2; apt-get install -y -qq liggghts openmpi-bin >/dev/null; }
   rm -rf $out/liggghts && cp -r $peer $out/liggghts && cp $out/cyl.stl $out/liggghts/
 fi
-liggghts_run() {  # serial|mpi2 tag: the input's own settling, then 10 000 timed steps
-  local launch="liggghts"
-  [ $1 = mpi2 ] && launch="mpirun --allow-run-as-root --oversubscribe -np 2 liggghts"
+liggghts_run() {  # binary serial|mpi2 tag: the input's own settling, then 10 000 timed steps
+  local launch="$1"
+  [ $2 = mpi2 ] && launch="mpirun --allow-run-as-root --oversubscribe -np 2 $1"
   (cd $out/liggghts && $launch -in in.drum -var N 50000 -var YTOP -0.018 -var NSETTLE 10000 -var NSTEP 10000 \
-     -var PERIOD 0.314159 -echo none -log log.$2 > out.$2 2>&1 || true)
+     -var PERIOD 0.314159 -echo none -log log.$3 > out.$3 2>&1 || true)
   # The last "Loop time" line of the log is the timed rotating phase.
-  local t=$(awk '/Loop time of/ {t=$4} END {print t}' $out/liggghts/out.$2)
+  local t=$(awk '/Loop time of/ {t=$4} END {print t}' $out/liggghts/out.$3)
   /usr/bin/python3 -c "print('%.4g' % (10000*50000/float('$t')))" 2>/dev/null || echo nan
 }
 rounds=${ROUNDS:-3}
 a1=$(drum analytic 1 analytic_1); m1=$(drum mesh 1 mesh_1)
-[ -z "${SKIP_LIGGGHTS:-}" ] && ls=$(liggghts_run serial serial)
+if [ -z "${SKIP_LIGGGHTS:-}" ]; then
+  ls=$(liggghts_run $lmp_source serial source_serial); ld=$(liggghts_run liggghts serial debian_serial)
+fi
 printf "\n%-40s %16s\n" "serial" "particle-steps/s"
 printf "%-40s %16s\n" "drumroll analytic cylinder, 1 thread" "$a1" "drumroll triangle mesh, 1 thread" "$m1"
-[ -z "${SKIP_LIGGGHTS:-}" ] && printf "%-40s %16s\n" "LIGGGHTS mesh, serial" "$ls" && \
-  /usr/bin/python3 -c "print('ratio drumroll / LIGGGHTS serial: mesh %.2f, analytic %.2f' % ($m1 / $ls, $a1 / $ls))"
+[ -z "${SKIP_LIGGGHTS:-}" ] && printf "%-40s %16s\n" "LIGGGHTS from source, mesh, serial" "$ls" "LIGGGHTS Debian, mesh, serial" "$ld" && \
+  /usr/bin/python3 -c "print('ratio drumroll / LIGGGHTS from source, serial: mesh %.2f, analytic %.2f (Debian: %.2f, %.2f)' % ($m1 / $ls, $a1 / $ls, $m1 / $ld, $a1 / $ld))"
 ratios=()
-printf "\n%-6s %16s %16s %16s %10s %10s\n" "round" "analytic 2 thr" "mesh 2 thr" "LIGGGHTS -np 2" "analytic" "mesh"
+printf "\n%-6s %16s %16s %16s %16s %10s %10s %10s\n" "round" "analytic 2 thr" "mesh 2 thr" "source -np 2" "Debian -np 2" "analytic" "mesh" "Debian"
 for r in $(seq 1 $rounds); do
   a2=$(drum analytic 2 analytic_2_$r); m2=$(drum mesh 2 mesh_2_$r)
   if [ -z "${SKIP_LIGGGHTS:-}" ]; then
-    l2=$(liggghts_run mpi2 mpi2_$r)
-    ra=$(/usr/bin/python3 -c "print('%.2f' % ($a2 / $l2))"); rm=$(/usr/bin/python3 -c "print('%.2f' % ($m2 / $l2))")
-    ratios+=("$ra $rm")
-  else l2=-; ra=-; rm=-; fi
-  printf "%-6s %16s %16s %16s %10s %10s\n" $r $a2 $m2 $l2 $ra $rm
+    l2=$(liggghts_run $lmp_source mpi2 source_mpi2_$r); d2=$(liggghts_run liggghts mpi2 debian_mpi2_$r)
+    read -r ra rm rd < <(/usr/bin/python3 -c "print('%.2f %.2f %.2f' % ($a2 / $l2, $m2 / $l2, $a2 / $d2))")
+    ratios+=("$ra $rm $rd")
+  else l2=-; d2=-; ra=-; rm=-; rd=-; fi
+  printf "%-6s %16s %16s %16s %16s %10s %10s %10s\n" $r $a2 $m2 $l2 $d2 $ra $rm $rd
 done
 if [ ${#ratios[@]} -gt 0 ]; then
   printf "%s\n" "${ratios[@]}" | /usr/bin/python3 -c "
 import sys, statistics
 rows = [tuple(map(float, l.split())) for l in sys.stdin if l.strip()]
-print('ratio drumroll / LIGGGHTS on 2 cores, median of %d rounds: analytic %.2f (%.2f-%.2f), mesh %.2f (%.2f-%.2f)' % (
-    len(rows), statistics.median(r[0] for r in rows), min(r[0] for r in rows), max(r[0] for r in rows),
-    statistics.median(r[1] for r in rows), min(r[1] for r in rows), max(r[1] for r in rows)))"
+m = lambda k: (statistics.median(r[k] for r in rows), min(r[k] for r in rows), max(r[k] for r in rows))
+print('ratio drumroll / LIGGGHTS from source on 2 cores, median of %d rounds: analytic %.2f (%.2f-%.2f), mesh %.2f (%.2f-%.2f)' % ((len(rows),) + m(0) + m(1)))
+print('analytic against Debian\'s LIGGGHTS: %.2f (%.2f-%.2f)' % m(2))"
 fi

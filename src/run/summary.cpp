@@ -143,8 +143,16 @@ void SummaryBuilder::write(const std::string& path, const RunResult& r, const Ru
       for (const auto& [k, v] : kv) o[k] = v;
       return o;
     };
-    j["fidelity"] = {{"level", s_.fidelity.level}, {"applied", object(s_.fidelity.applied)},
-                     {"kept", object(s_.fidelity.kept)}};
+    // The level's measured error band, so that a result is never shown without its error bar
+    // (null when the bands have not been measured).
+    const json band = s_.fidelity.band_json.empty() ? json(nullptr) : json::parse(s_.fidelity.band_json);
+    j["fidelity"] = {{"level", s_.fidelity.level},
+                     {"applied", object(s_.fidelity.applied)},
+                     {"kept", object(s_.fidelity.kept)},
+                     {"expected_error", band.is_null() ? json(nullptr) : band.value("expected_error", json(nullptr))},
+                     {"band_seeds", band.is_null() ? json(nullptr) : band.value("seeds", json(nullptr))},
+                     {"source", s_.fidelity.band_source},
+                     {"band", s_.fidelity.band_text}};
   }
   // The intervals as run, in whole steps (output_schedule notes any rounding).
   const double dt = world_.dt();
@@ -169,7 +177,8 @@ void SummaryBuilder::print(std::ostream& o, const RunResult& r) const {
     << (d > 0 ? 100 * e.dissipated_tangential() / d : 0) << " %; energy balance error "
     << 100 * world_.balance_error() << " %\n";
   if (log_) print_container(o, r);
-  if (!s_.fidelity.level.empty()) o << "  " << fidelity_text(s_.fidelity) << "\n";
+  if (!s_.fidelity.level.empty())
+    o << "  " << fidelity_text(s_.fidelity) << "\n  error band of " << s_.fidelity.level << ": " << s_.fidelity.band_text << "\n";
   o << "  results in " << r.out_dir << "/ (run.h5, run.xdmf, summary.json" << (log_ ? ", kinematics.csv" : "") << ")\n";
 }
 

@@ -125,6 +125,37 @@ LevelChoice choose_level(const std::vector<Tolerance>& request, const std::strin
   throw InputError("--accuracy " + spec + ": no level meets it (" + missed + "; bands: " + bands_file + ")");
 }
 
+LevelBand level_band(const std::string& level, const std::string& bands_file) {
+  LevelBand b;
+  b.source = bands_file;
+  std::ifstream in(bands_file);
+  nlohmann::json levels;
+  if (in) {
+    try {
+      levels = nlohmann::json::parse(in).at("levels");
+    } catch (const std::exception&) {
+      levels = nullptr;
+    }
+  }
+  if (!levels.is_object() || !levels.contains(level)) {
+    b.text = "not measured (validation/sweeps/fidelity_bands.toml writes " + bands_file + ")";
+    return b;
+  }
+  const nlohmann::json& l = levels[level];
+  b.measured = true, b.json = l.dump();
+  std::ostringstream o;
+  o << "worst of " << l.value("seeds", nlohmann::json::array()).size() << " seeds against the publication level:";
+  bool first = true;
+  for (const auto& [q, e] : l.at("expected_error").items()) {
+    if (e.at("worst").is_null()) continue;
+    const std::string unit = e.value("unit", "");
+    o << (first ? " " : ", ") << q << " " << e.at("worst").get<double>() << (unit == "absolute" ? "" : " " + unit);
+    first = false;
+  }
+  b.text = o.str();
+  return b;
+}
+
 std::string default_bands_file() { return DRUMROLL_BANDS_FILE; }
 
 }  // namespace drumroll

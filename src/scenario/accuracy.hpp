@@ -27,6 +27,16 @@ struct LevelChoice {
 // requested quantity, or when no level meets the request (saying what each level reaches).
 LevelChoice choose_level(const std::vector<Tolerance>& request, const std::string& bands_file);
 
+struct LevelBand {
+  bool measured = false;
+  std::string json;    // the level's entry of the bands file (seeds, expected_error, cost)
+  std::string text;    // "worst of 3 seeds against publication: distance 5.7 %, ..." or why there is none
+  std::string source;  // the bands file
+};
+
+// The error band of `level` in `bands_file`; not measured when the file or the level is missing.
+LevelBand level_band(const std::string& level, const std::string& bands_file);
+
 // The bands file of this source tree (validation/report/fidelity_bands/bands.json).
 std::string default_bands_file();
 

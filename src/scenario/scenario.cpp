@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "rigid/ramp_geometry.hpp"
+#include "scenario/accuracy.hpp"
 #include "scenario/fidelity.hpp"
 #include "scenario/input_error.hpp"
 #include "scenario/table_reader.hpp"
@@ -366,6 +367,10 @@ Scenario parse_scenario(const std::string& text, const std::string& file,
   std::vector<std::string> set_keys;
   for (const Override& o : overrides) set_keys.push_back(o.key);
   s.fidelity = apply_fidelity(root_table, file, set_keys);
+  if (!s.fidelity.level.empty()) {
+    const LevelBand band = level_band(s.fidelity.level, default_bands_file());
+    s.fidelity.band_json = band.json, s.fidelity.band_text = band.text, s.fidelity.band_source = band.source;
+  }
   s.state_keys = state_keys(root_table);
   s.file = file;
   s.name = fs::path(file).stem().string();

@@ -145,6 +145,9 @@ struct FidelityDef {
   std::string level;  // "" when the scenario names none
   std::vector<std::pair<std::string, std::string>> applied;  // keys the level set, with its values
   std::vector<std::pair<std::string, std::string>> kept;     // keys it would set that the scenario sets, with theirs
+  // The level's measured error band (scenario/accuracy.hpp, level_band): its JSON ("" when not
+  // measured), one line for the closing report, and where it comes from.
+  std::string band_json, band_text, band_source;
 };
 
 struct Scenario {

@@ -123,6 +123,10 @@ TEST_CASE("--fidelity sets the level's knobs, and the summary and the closing re
   CHECK(s["fidelity"]["level"] == "draft");
   CHECK(s["fidelity"]["applied"]["simulation.dt_fraction"] == "0.2");
   CHECK(s["fidelity"]["kept"]["particles.coarse_grain"] == "1.25");
+  // The band that applies, or null with the file that would hold it.
+  CHECK(s["fidelity"].contains("expected_error"));
+  CHECK_THAT(s["fidelity"]["source"].get<std::string>(), Contains("bands.json"));
+  CHECK_THAT(o.output, Contains("error band of draft: "));
   CHECK(s["dt_fraction_of_critical"].get<double>() == Approx(0.2));
   CHECK(s["particles"].get<int>() == 20);  // 40 / 1.25^3 = 20.48
   const Outcome bad = shell(std::string(DRUMROLL_BINARY) + " check " + f + " --fidelity quick");

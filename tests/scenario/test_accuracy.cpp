@@ -71,3 +71,14 @@ TEST_CASE("a request no level meets, or without bands, is refused saying why", "
   CHECK_THROWS_WITH(choose_level(parse_accuracy("distance=2%"), "/nonexistent/bands.json"),
                     Contains("no measured error bands") && Contains("fidelity_bands"));
 }
+
+TEST_CASE("a level's error band is read for the summary, or said to be not measured", "[scenario]") {
+  const LevelBand b = level_band("design", bands_file());
+  CHECK(b.measured);
+  CHECK_THAT(b.text, Contains("distance 1.8 %") && Contains("stop_time 12 ms") && Contains("tangential_share 0.01"));
+  CHECK_THAT(b.json, Contains("expected_error"));
+  const LevelBand none = level_band("design", "/nonexistent/bands.json");
+  CHECK_FALSE(none.measured);
+  CHECK_THAT(none.text, Contains("not measured") && Contains("fidelity_bands"));
+  CHECK_FALSE(level_band("ultra", bands_file()).measured);
+}

@@ -69,3 +69,13 @@ for mode in free prescribed; do
   # Figs. 5-7: at the seed's three events (340, 540, 790 ms) and at this run's own peaks.
   $py validation/render_events.py $out/$mode
 done
+# Keep what the report needs once the git-ignored run folders are gone: each run's series and
+# summary, and the free run's 20 ms trace that the prescribed run replays.
+for mode in free prescribed; do
+  [ -f $out/$mode/run.h5 ] || continue
+  $py -c 'import h5py, sys
+with h5py.File(sys.argv[1], "r") as src, h5py.File(sys.argv[2], "w") as dst:
+    src.copy("series", dst)' $out/$mode/run.h5 $out/${mode}_series.h5
+  cp $out/$mode/summary.json $out/${mode}_summary.json
+done
+[ ! -f $out/free/kinematics.csv ] || cp $out/free/kinematics.csv $out/kinematics_free.csv

@@ -96,7 +96,7 @@ target_compile_definitions(drumroll_core PUBLIC DRUMROLL_VERSION="${PROJECT_VERS
 target_link_libraries(drumroll_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX ${HDF5_C_LIBRARIES}
   tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json PkgConfig::BULLET ZLIB::ZLIB)
 target_compile_definitions(drumroll_core PRIVATE DRUMROLL_PLOT_SWEEP="${CMAKE_SOURCE_DIR}/validation/plot_sweep.py"
-  DRUMROLL_BANDS_FILE="${CMAKE_SOURCE_DIR}/validation/report/fidelity_bands/bands.json")
+  DRUMROLL_BANDS_DIR="${CMAKE_SOURCE_DIR}/validation/report/fidelity_bands")
 if(MPI_CXX_FOUND)
   target_compile_definitions(drumroll_core PUBLIC DRUMROLL_HAVE_MPI)
   target_link_libraries(drumroll_core PUBLIC MPI::MPI_CXX)

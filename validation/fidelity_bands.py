@@ -2,8 +2,10 @@
 """Error bands of the fidelity levels (validation/sweeps/fidelity_bands.toml): each level's
 seeds against the mean of the publication level's seeds, in stopping distance, stop time,
 dissipated energy, tangential share and the times of the seed's three events, with each level's
-cost. Writes bands.md (the table) and bands.json (the bands by level and quantity) into the
-sweep folder; cases that have not finished are listed and left out.
+cost. Writes into the sweep folder bands.md (the table), bands.json (the bands by level and
+quantity, with the scene they were measured on: drumroll applies a band only to runs of that
+scene, the folder's name) and pareto.png (each quantity's error against the cost, the levels
+marked); cases that have not finished are listed and left out.
 
 Usage: /usr/bin/python3 validation/fidelity_bands.py SWEEP_DIR
 """
@@ -57,9 +59,44 @@ def error(q, value, ref):
     return 100 * (value / ref - 1) if relative else value - ref
 
 
+def pareto(root, runs, bands):
+    """Each quantity's error (mean over the level's seeds, worst seed as the bar) against the level's
+    cost in particle-steps (settling included; wall time depends on the host and its load); the
+    publication row's scatter is the seed-to-seed noise."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    qs = list(QUANTITIES)
+    cols = 4
+    fig, axes = plt.subplots((len(qs) + cols - 1) // cols, cols, figsize=(3.2 * cols, 5.6), squeeze=False)
+    for ax, q in zip(axes.flat, qs):
+        for k, lvl in enumerate(LEVELS):
+            if lvl not in bands:
+                continue
+            e = bands[lvl]["expected_error"][q]
+            if e["mean"] is None:
+                continue
+            cost = bands[lvl]["particle_steps"]
+            mean = abs(e["mean"])
+            ax.errorbar([cost], [mean], yerr=[[0], [max(0.0, e["worst"] - mean)]], fmt="o", color="C%d" % k, capsize=3)
+            ax.annotate(lvl, (cost, mean), textcoords="offset points", xytext=(4, 4), fontsize=7)
+        unit = QUANTITIES[q][0]
+        ax.set_title(q.replace("_", " "), fontsize=9)
+        ax.set_xscale("log")
+        ax.set_xlabel("particle-steps per run", fontsize=8)
+        ax.set_ylabel("|error| [%s]" % unit if unit else "|error|", fontsize=8)
+        ax.tick_params(labelsize=7)
+    for ax in list(axes.flat)[len(qs):]:
+        ax.axis("off")
+    fig.suptitle("%s: error against the publication level (mean of seeds; bar to the worst seed)" % os.path.basename(os.path.abspath(root)), fontsize=9)
+    fig.tight_layout()
+    fig.savefig(os.path.join(root, "pareto.png"), dpi=110)
+
+
 def main(root):
     with open(os.path.join(root, "sweep.json")) as f:
         cases = json.load(f)["cases"]
+    scene = os.path.basename(os.path.abspath(root))
     runs, missing = {lvl: [] for lvl in LEVELS}, []
     for c in cases:
         c["simulation.fidelity"] = str(c["simulation.fidelity"]).strip("'\"")  # the table keeps the TOML literal
@@ -85,11 +122,14 @@ def main(root):
                       "wall_s": nanmean([r["wall_s"] for r in runs[lvl]])}
         def cell(q):
             e = bands[lvl]["expected_error"][q]
-            return "-" if e["mean"] is None else "%+.2f (worst %.2f)" % (e["mean"], e["worst"])
+            if e["mean"] is None:
+                return "-"
+            digits = 3 if QUANTITIES[q][0] == "" else 2  # the share is a fraction
+            return "%+.*f (worst %.*f)" % (digits, e["mean"], digits, e["worst"])
         lines.append("| %s | %d | %s | %.3g | %.1f |" % (lvl, len(runs[lvl]), " | ".join(cell(q) for q in QUANTITIES),
                                                           bands[lvl]["particle_steps"], bands[lvl]["wall_s"] / 60))
     reference = ", ".join("%s %.4g" % (q, v) for q, v in ref.items() if not math.isnan(v))
-    text = ["# Fidelity levels against the publication level", "",
+    text = ["# Fidelity levels against the publication level: %s" % scene, "",
             "Each level's seeds against the mean of the %d publication seeds (%s). Errors: mean over the "
             "level's seeds (the publication row: each seed against the mean, its scatter), worst seed "
             "in brackets; distance and dissipated energy in per cent, times in ms, the share absolute." %
@@ -99,7 +139,9 @@ def main(root):
     with open(os.path.join(root, "bands.md"), "w") as f:
         f.write("\n".join(text) + "\n")
     with open(os.path.join(root, "bands.json"), "w") as f:
-        json.dump({"reference": {q: finite(v) for q, v in ref.items()}, "levels": bands, "missing": missing}, f, indent=1)
+        json.dump({"scene": scene, "reference": {q: finite(v) for q, v in ref.items()}, "levels": bands,
+                   "missing": missing}, f, indent=1)
+    pareto(root, runs, bands)
     print("\n".join(text))
 
 

@@ -118,14 +118,17 @@ int main(int argc, char** argv) {
     std::vector<drumroll::Override> overrides = parse_overrides(sets);
     if (!accuracy.empty()) {
       const drumroll::LevelChoice c =
-          drumroll::choose_level(drumroll::parse_accuracy(accuracy), drumroll::default_bands_file());
+          drumroll::choose_level(drumroll::parse_accuracy(accuracy),
+                                 drumroll::bands_file_for(std::filesystem::path(scenario).stem().string()));
       std::cerr << "drumroll: --accuracy " << accuracy << ": chose " << c.why << "\n";
       fidelity = c.level;
     }
     if (!fidelity.empty()) overrides.push_back(fidelity_override(fidelity));
     const drumroll::Scenario s = drumroll::load_scenario(scenario, overrides);
     for (const std::string& w : s.warnings) std::cerr << "drumroll: warning: " << w << "\n";
-    if (!s.fidelity.level.empty()) std::cerr << "drumroll: " << drumroll::fidelity_text(s.fidelity) << "\n";
+    if (!s.fidelity.level.empty())
+      std::cerr << "drumroll: " << drumroll::fidelity_text(s.fidelity) << "\ndrumroll: error band of " << s.fidelity.level
+                << ": " << s.fidelity.band_text << "\n";
     if (threads > 0) omp_set_num_threads(threads);
     if (check->parsed()) {
       drumroll::CheckOptions opt;

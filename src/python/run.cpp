@@ -65,15 +65,6 @@ class Monitor {
   bool stopped_ = false;
 };
 
-const char* status_name(RunStatus s) {
-  switch (s) {
-    case RunStatus::Completed: return "completed";
-    case RunStatus::Stopped: return "stopped";
-    case RunStatus::Unstable: return "unstable";
-    case RunStatus::Interrupted: return "interrupted";
-  }
-  return "unknown";
-}
 
 }  // namespace
 

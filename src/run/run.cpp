@@ -98,6 +98,16 @@ std::optional<std::string> time_loop(const Scenario& s, const RunScene& rs, RunR
 
 }  // namespace
 
+const char* status_name(RunStatus s) {
+  switch (s) {
+    case RunStatus::Completed: return "completed";
+    case RunStatus::Stopped: return "stopped";
+    case RunStatus::Unstable: return "unstable";
+    case RunStatus::Interrupted: return "interrupted";
+  }
+  return "unknown";
+}
+
 RunResult run_scenario(const Scenario& s, const RunOptions& options) {
   if (options.threads > 0) omp_set_num_threads(options.threads);
   std::ostream& log = std::cerr;

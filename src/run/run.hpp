@@ -38,6 +38,9 @@ struct RunOptions {
 
 enum class RunStatus { Completed, Stopped, Unstable, Interrupted };
 
+// "completed", "stopped", "unstable", "interrupted": as summary.json and the Python module spell it.
+const char* status_name(RunStatus s);
+
 struct RunResult {
   RunStatus status = RunStatus::Completed;
   std::string message;

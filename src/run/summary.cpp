@@ -16,15 +16,6 @@ namespace drumroll {
 using nlohmann::json;
 
 namespace {
-const char* status_name(RunStatus s) {
-  switch (s) {
-    case RunStatus::Completed: return "completed";
-    case RunStatus::Stopped: return "stopped";
-    case RunStatus::Unstable: return "unstable";
-    case RunStatus::Interrupted: return "interrupted";
-  }
-  return "?";
-}
 json optional_number(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
 }  // namespace
 

@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -78,9 +80,12 @@ std::vector<Tolerance> parse_accuracy(const std::string& spec) {
 
 LevelChoice choose_level(const std::vector<Tolerance>& request, const std::string& bands_file) {
   std::ifstream in(bands_file);
-  if (!in)
+  if (!in) {
+    const std::string measured = scenes_with_bands();
     throw InputError("--accuracy: no measured error bands in " + bands_file +
-                     " (run validation/sweeps/fidelity_bands.toml and validation/fidelity_bands.py)");
+                     " (validation/sweeps/fidelity_bands*.toml and validation/fidelity_bands.py measure them; "
+                     "scenes with bands: " + (measured.empty() ? "none" : measured) + ")");
+  }
   nlohmann::json bands;
   try {
     bands = nlohmann::json::parse(in).at("levels");
@@ -95,13 +100,14 @@ LevelChoice choose_level(const std::vector<Tolerance>& request, const std::strin
   };
   std::vector<Candidate> levels;
   for (const auto& [level, b] : bands.items()) {
-    Candidate c{level, b.value("particle_steps", 0.0)};
+    Candidate c{level, b.value("particle_steps", 0.0), true, ""};
     for (const Tolerance& t : request) {
       const auto& e = b.at("expected_error");
       if (!e.contains(t.quantity))
         throw InputError("--accuracy " + t.text + ": " + bands_file + " has no band for '" + t.quantity + "'");
       const auto& worst = e[t.quantity].at("worst");
       std::ostringstream o;
+      o << std::setprecision(3);  // a band is a few per cent or ms: three digits say it
       if (worst.is_null()) {
         c.meets = false, o << t.quantity << " not measured";
       } else {
@@ -138,12 +144,16 @@ LevelBand level_band(const std::string& level, const std::string& bands_file) {
     }
   }
   if (!levels.is_object() || !levels.contains(level)) {
-    b.text = "not measured (validation/sweeps/fidelity_bands.toml writes " + bands_file + ")";
+    const std::string measured = scenes_with_bands();
+    b.text = "not measured for this scene (" + bands_file + " is missing or has no '" + level +
+             "'; validation/sweeps/fidelity_bands*.toml measure the bands; scenes with bands: " +
+             (measured.empty() ? "none" : measured) + ")";
     return b;
   }
   const nlohmann::json& l = levels[level];
   b.measured = true, b.json = l.dump();
   std::ostringstream o;
+  o << std::setprecision(3);
   o << "worst of " << l.value("seeds", nlohmann::json::array()).size() << " seeds against the publication level:";
   bool first = true;
   for (const auto& [q, e] : l.at("expected_error").items()) {
@@ -156,6 +166,19 @@ LevelBand level_band(const std::string& level, const std::string& bands_file) {
   return b;
 }
 
-std::string default_bands_file() { return DRUMROLL_BANDS_FILE; }
+std::string bands_file_for(const std::string& scene) {
+  return (std::filesystem::path(DRUMROLL_BANDS_DIR) / scene / "bands.json").string();
+}
+
+std::string scenes_with_bands() {
+  std::vector<std::string> scenes;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(DRUMROLL_BANDS_DIR, ec))
+    if (std::filesystem::exists(e.path() / "bands.json")) scenes.push_back(e.path().filename().string());
+  std::sort(scenes.begin(), scenes.end());
+  std::string s;
+  for (const std::string& n : scenes) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
 
 }  // namespace drumroll

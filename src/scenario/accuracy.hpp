@@ -1,6 +1,8 @@
 #pragma once
 // `--accuracy distance=2%,stop_time=20ms`: the cheapest fidelity level whose measured error band
-// (validation/fidelity_bands.py's bands.json) meets every stated tolerance.
+// (validation/fidelity_bands.py's bands.json) meets every stated tolerance. Bands are measured
+// per scene (BANDS_DIR/SCENE/bands.json, SCENE the scenario file's stem): a band measured on one
+// scene is not applied to another.
 #include <string>
 #include <utility>
 #include <vector>
@@ -37,7 +39,10 @@ struct LevelBand {
 // The error band of `level` in `bands_file`; not measured when the file or the level is missing.
 LevelBand level_band(const std::string& level, const std::string& bands_file);
 
-// The bands file of this source tree (validation/report/fidelity_bands/bands.json).
-std::string default_bands_file();
+// The bands file of SCENE in this source tree: validation/report/fidelity_bands/SCENE/bands.json.
+std::string bands_file_for(const std::string& scene);
+
+// The scenes of this source tree that have a bands file, sorted ("" when none).
+std::string scenes_with_bands();
 
 }  // namespace drumroll

@@ -368,7 +368,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file,
   for (const Override& o : overrides) set_keys.push_back(o.key);
   s.fidelity = apply_fidelity(root_table, file, set_keys);
   if (!s.fidelity.level.empty()) {
-    const LevelBand band = level_band(s.fidelity.level, default_bands_file());
+    const LevelBand band = level_band(s.fidelity.level, bands_file_for(fs::path(file).stem().string()));
     s.fidelity.band_json = band.json, s.fidelity.band_text = band.text, s.fidelity.band_source = band.source;
   }
   s.state_keys = state_keys(root_table);

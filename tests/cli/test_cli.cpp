@@ -133,3 +133,17 @@ TEST_CASE("--fidelity sets the level's knobs, and the summary and the closing re
   CHECK(bad.code == 2);
   CHECK_THAT(bad.output, Contains("--fidelity quick") && Contains("draft, design, publication"));
 }
+
+TEST_CASE("--accuracy picks a level from the default job's measured bands, or refuses", "[cli]") {
+  const std::string scene = std::string(DRUMROLL_SOURCE_DIR) + "/scenarios/ramp_release_quick.toml";
+  // Any level meets a tolerance of 1000 %: the cheapest, draft, is chosen and its band printed.
+  const Outcome loose = shell(std::string(DRUMROLL_BINARY) + " check " + scene + " --no-forecast --accuracy distance=1000%");
+  INFO(loose.output);
+  CHECK(loose.code == 0);
+  CHECK_THAT(loose.output, Contains("chose draft") && Contains("error band of draft: worst of"));
+  // No level is exact: the publication level's own seeds scatter about their mean.
+  const Outcome exact = shell(std::string(DRUMROLL_BINARY) + " check " + scene + " --no-forecast --accuracy distance=0%");
+  INFO(exact.output);
+  CHECK(exact.code == 2);
+  CHECK_THAT(exact.output, Contains("no level meets") && Contains("publication distance within"));
+}

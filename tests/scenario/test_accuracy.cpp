@@ -82,3 +82,13 @@ TEST_CASE("a level's error band is read for the summary, or said to be not measu
   CHECK_THAT(none.text, Contains("not measured") && Contains("fidelity_bands"));
   CHECK_FALSE(level_band("ultra", bands_file()).measured);
 }
+
+TEST_CASE("bands are looked up per scene, and a scene without them says which scenes have them", "[scenario]") {
+  const std::string f = bands_file_for("ramp_release_quick");
+  CHECK_THAT(f, Contains("validation/report/fidelity_bands/ramp_release_quick/bands.json"));
+  const LevelBand none = level_band("design", bands_file_for("no_such_scene"));
+  CHECK_FALSE(none.measured);
+  CHECK_THAT(none.text, Contains("not measured for this scene") && Contains("scenes with bands: "));
+  CHECK_THROWS_WITH(choose_level(parse_accuracy("distance=2%"), bands_file_for("no_such_scene")),
+                    Contains("no_such_scene/bands.json") && Contains("scenes with bands: "));
+}

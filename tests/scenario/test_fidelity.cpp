@@ -7,6 +7,7 @@
 
 #include "run/scene.hpp"
 #include "scenario/fidelity.hpp"
+#include "support/fixtures.hpp"
 #include "scenario/input_error.hpp"
 
 using namespace drumroll;
@@ -15,13 +16,7 @@ using Catch::Matchers::Contains;
 namespace {
 
 // A free-rolling container on a ramp with a generated super-quadric bed.
-const std::string kScene = R"(
-[ramp]
-angle_deg = 20
-length = 0.5
-[container]
-mass = 0.05
-start_distance = 0.3
+const std::string kScene = test::kRampScene + R"(
 [particles]
 shape = "superquadric"
 count = 800

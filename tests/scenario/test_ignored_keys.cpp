@@ -4,20 +4,14 @@
 #include <string>
 
 #include "scenario/scenario.hpp"
+#include "support/fixtures.hpp"
 
 using namespace drumroll;
 using Catch::Matchers::Contains;
 
 namespace {
 
-const std::string kRamp = R"(
-[ramp]
-angle_deg = 20
-length = 0.5
-[container]
-mass = 0.05
-start_distance = 0.3
-)";
+const std::string& kRamp = test::kRampScene;
 
 std::string all_warnings(const std::string& toml) {
   const Scenario s = parse_scenario(toml, "w.toml");

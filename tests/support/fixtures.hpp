@@ -10,6 +10,16 @@
 
 namespace drumroll::test {
 
+// A free-rolling container on a 20 deg ramp, without grains: scenario tests append [particles].
+inline const std::string kRampScene = R"(
+[ramp]
+angle_deg = 20
+length = 0.5
+[container]
+mass = 0.05
+start_distance = 0.3
+)";
+
 inline Scene scene_from(const std::string& toml, const std::string& file = "test.toml") {
   std::ostringstream log;
   const Scenario s = parse_scenario(toml, file);

@@ -2,8 +2,8 @@
 # How well `drumroll check` forecasts a run's wall time: for each shipped scenario that runs in
 # minutes, `check` (its timed burst) and then the `run` itself, back to back, on THREADS
 # (default 2) threads. Prints the forecast wall time (time loop plus settling at most) against
-# the run's total wall time, and the burst's particle-steps/s against the time loop's, with
-# their ratios. bench_drum (50 000 grains settled for 0.25 s) and ramp_release (the paper scene,
+# the run's total wall time, and the forecast's particle-steps/s of the time loop (the burst's,
+# with what contacts add for a generated bed) against the time loop's, with their ratios. bench_drum (50 000 grains settled for 0.25 s) and ramp_release (the paper scene,
 # an hour) are left out unless SCENARIOS lists them.
 #   bash bench/forecast_accuracy.sh
 #   SCENARIOS="scenarios/ramp_release_quick.toml" THREADS=1 bash bench/forecast_accuracy.sh
@@ -16,7 +16,7 @@ scenarios=${SCENARIOS:-"scenarios/bench_sq_bed.toml scenarios/critical_angle.tom
 [ -n "${BIN:-}" ] || { bash scripts/build.sh; BIN=./build/drumroll; }
 out=$PWD/build/bench/forecast
 mkdir -p "$out"
-printf "%-22s %12s %12s %7s %14s %14s %7s\n" scenario "forecast s" "actual s" ratio "burst pst/s" "loop pst/s" ratio
+printf "%-22s %12s %12s %7s %14s %14s %7s\n" scenario "forecast s" "actual s" ratio "forecast pst/s" "loop pst/s" ratio
 for f in $scenarios; do
   name=$(basename "$f" .toml)
   "$BIN" check "$f" --threads "$threads" > "$out/$name.check.txt" 2>&1
@@ -32,10 +32,16 @@ settle = re.search(r"after settling for at most \S+ s = (\d+) steps", text)
 s = json.load(open(summary))
 if not rate or not steps:
     print("%-22s no forecast in %s" % (name, check)); sys.exit()
-# check's forecast: the time loop's steps and settling's most, at the burst's rate
-seconds = (int(steps.group(1)) + (int(settle.group(1)) if settle else 0)) / float(rate.group(1))
-burst, actual = float(rate.group(2)), s["total_wall_time_s"]
+# check's forecast: the time loop at the settled rate (a generated bed; else the burst's), and
+# settling's most steps with half of what the contacts add
+loose = 1 / float(rate.group(1))
+settled = re.search(r", ([0-9.e+-]+) steps/s once settled", text)
+packed = 1 / float(settled.group(1)) if settled else loose
+n_settle = int(settle.group(1)) if settle else 0
+seconds = int(steps.group(1)) * packed + n_settle * (loose + packed) / 2
+grains = s["particles"]
+forecast_rate, actual = grains / packed, s["total_wall_time_s"]
 loop = s["this_process"]["particle_steps_per_second"]
-print("%-22s %12.3g %12.3g %7.2f %14.3g %14.3g %7.2f" % (name, seconds, actual, seconds / actual, burst, loop, burst / loop))
+print("%-22s %12.3g %12.3g %7.2f %14.3g %14.3g %7.2f" % (name, seconds, actual, seconds / actual, forecast_rate, loop, forecast_rate / loop))
 PY
 done

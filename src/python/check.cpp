@@ -33,10 +33,11 @@ void bind_check(py::module_& m) {
       .def_readonly("threads", &CheckForecast::threads, "OpenMP threads they ran on")
       .def_readonly("steps_per_second", &CheckForecast::steps_per_second, "[1/s]")
       .def_readonly("particle_steps_per_second", &CheckForecast::particle_steps_per_second, "[1/s]")
+      .def_readonly("packed_steps_per_second", &CheckForecast::packed_steps_per_second,
+                    "the rate once the bed has settled: the burst's, with what contacts add (timed on the same "
+                    "grains packed and spread apart); 0 for a bed that needs no settling [1/s]")
       .def_readonly("run_seconds", &CheckForecast::run_seconds,
                     "forecast wall time of the whole run, settling included at most [s]")
-      .def_readonly("lower_bound", &CheckForecast::lower_bound,
-                    "timed before settling: a settled bed has more contacts, so the run takes longer")
       .def("__repr__", [](const CheckForecast& f) {
         return "<drumroll.CheckForecast " + std::to_string(f.steps_per_second) + " steps/s on " +
                std::to_string(f.threads) + " threads, run about " + duration_text(f.run_seconds) + ">";

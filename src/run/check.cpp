@@ -2,6 +2,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <cmath>
 #include <ostream>
 
@@ -36,6 +37,34 @@ Burst timed_burst(dem::World& world, coupling::ContainerMotion* motion, double s
     b.unstable = true, b.why = e.what();
   }
   return b;
+}
+
+// The scene's grains on a lattice, for timing what contacts add once the bed has settled: a
+// generated bed is timed as generated, loose, with almost no contacts, while the run spends its
+// steps on the packed bed. Every grain keeps its shape, scaled to the largest bounding radius
+// (a contact's cost depends on the shapes, not the sizes), on a body-centred cubic lattice:
+// `spacing` 1 puts each in contact with its 8 nearest neighbours (a settled random packing has
+// about 6 contacts and more pairs within a neighbour skin), 1.5 leaves none; at rest, without
+// gravity or walls.
+std::unique_ptr<dem::World> lattice_probe(const dem::World& world, const Scenario& s, double spacing) {
+  dem::Particles p = world.particles();
+  const std::size_t n = p.size();
+  const double rb = *std::max_element(p.props.bound_radius.begin(), p.props.bound_radius.end());
+  const double a = 4.0 * rb * spacing * (1.0 - 1e-4) / std::sqrt(3.0);  // at 1: neighbours 1e-4 into contact
+  const auto cells = static_cast<std::size_t>(std::ceil(std::cbrt(0.5 * static_cast<double>(n))));
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t c = i / 2, corner = i % 2;
+    const Vec3 at(static_cast<double>(c % cells), static_cast<double>((c / cells) % cells), static_cast<double>(c / (cells * cells)));
+    p.state.x[i] = a * (at + Vec3::Constant(0.5 * static_cast<double>(corner)));
+    p.state.v[i] = p.state.v_end[i] = p.state.omega[i] = p.state.omega_end[i] = Vec3::Zero();
+    p.props.half_axes[i] *= rb / p.props.bound_radius[i];
+    p.props.bound_radius[i] = rb;
+  }
+  dem::WorldSettings ws = world.settings();
+  ws.gravity = Vec3::Zero();
+  auto probe = std::make_unique<dem::World>(std::move(p), std::vector<dem::Wall>{}, s.particle_law, s.wall_law, ws);
+  probe->initialize();
+  return probe;
 }
 
 }  // namespace
@@ -73,7 +102,21 @@ CheckReport check_scenario(const Scenario& s, const CheckOptions& options, std::
       f.steps_per_second = static_cast<double>(b.steps) / b.seconds;
       f.particle_steps_per_second = f.steps_per_second * static_cast<double>(r.stepped_grains);
       f.run_seconds = static_cast<double>(r.steps + r.settle_steps) / f.steps_per_second;
-      f.lower_bound = scene.needs_settling;
+      if (scene.needs_settling) {
+        // What contacts add to a step: the same grains packed and spread apart, timed alike. The
+        // time loop runs on the packed bed; settling goes from the loose bed to it, and is counted
+        // with half the addition.
+        const Burst packed = timed_burst(*lattice_probe(world, s, 1.0), nullptr, options.burst_seconds);
+        const Burst apart = timed_burst(*lattice_probe(world, s, 1.5), nullptr, options.burst_seconds);
+        if (!packed.unstable && !apart.unstable && packed.steps > 0 && apart.steps > 0) {
+          const double added = std::max(0.0, packed.seconds / static_cast<double>(packed.steps) -
+                                                 apart.seconds / static_cast<double>(apart.steps));
+          const double loose_step = 1.0 / f.steps_per_second;
+          f.packed_steps_per_second = 1.0 / (loose_step + added);
+          f.run_seconds = static_cast<double>(r.steps) * (loose_step + added) +
+                          static_cast<double>(r.settle_steps) * (loose_step + 0.5 * added);
+        }
+      }
       r.forecast = f;
     }
   }

@@ -29,9 +29,10 @@ void print_check_report(std::ostream& out, const CheckReport& r) {
     out << "unstable within the first " << r.unstable_within_steps << " steps: " << r.unstable_why << "\n";
   } else if (const auto& f = r.forecast) {
     out << "forecast: " << f->steps_per_second << " steps/s (" << f->particle_steps_per_second << " particle-steps/s) on "
-        << f->threads << " threads in a " << f->steps << "-step burst of the scene as assembled"
-        << (f->lower_bound ? ", before settling (a settled bed has more contacts: a lower bound)" : "") << " -> about "
-        << duration_text(f->run_seconds) << "\n";
+        << f->threads << " threads in a " << f->steps << "-step burst of the scene as assembled";
+    if (f->packed_steps_per_second > 0)
+      out << ", " << f->packed_steps_per_second << " steps/s once settled (the contacts of its grains packed, timed apart)";
+    out << " -> about " << duration_text(f->run_seconds) << "\n";
   }
   out << r.file << ": " << (r.unstable ? "unstable" : "ok") << "\n";
 }

@@ -19,8 +19,11 @@ struct CheckForecast {
   int threads = 0;                // OpenMP threads they ran on
   double steps_per_second = 0;
   double particle_steps_per_second = 0;
-  double run_seconds = 0;         // the run's steps (settling included, at most) at that rate [s]
-  bool lower_bound = false;       // timed before settling: a settled bed has more contacts
+  // A generated bed only (0 otherwise): the burst's rate with what contacts add to a step once the
+  // bed has settled (timed on the same grains packed and spread apart); the time loop's rate.
+  // Settling is counted with half the addition.
+  double packed_steps_per_second = 0;
+  double run_seconds = 0;         // the run's steps (settling included, at most) [s]
 };
 
 struct CheckReport {

@@ -23,7 +23,10 @@ def test_the_report_gives_grains_step_container_and_cost():
     assert r.settle_steps >= round(0.15 / r.dt) and r.settle_time == 0.15
     assert r.particle_steps == 150 * (r.steps + r.settle_steps)
     f = r.forecast
-    assert f.threads == 1 and f.steps >= 3 and f.steps_per_second > 0 and f.lower_bound
-    assert f.run_seconds == pytest.approx((r.steps + r.settle_steps) / f.steps_per_second)
+    assert f.threads == 1 and f.steps >= 3 and f.steps_per_second > 0 and f.packed_steps_per_second > 0
+    # The time loop at the settled rate, settling with half of what the contacts add.
+    loose, packed = 1 / f.steps_per_second, 1 / f.packed_steps_per_second
+    assert packed >= loose
+    assert f.run_seconds == pytest.approx(r.steps * packed + r.settle_steps * (loose + packed) / 2)
     assert r.exit_code == 0 and not r.unstable
     assert "time step" in r.log

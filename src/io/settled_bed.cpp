@@ -1,6 +1,7 @@
 #include "io/settled_bed.hpp"
 
 #include <cmath>
+#include <filesystem>
 #include <stdexcept>
 
 #include "io/hdf5_file.hpp"
@@ -30,6 +31,9 @@ void write_settled_bed(const std::string& path, const dem::Particles& p, const d
     shape[i] = static_cast<double>(p.props.shape[i]);
     blockiness[i] = p.props.blockiness[i];
   }
+  // The bed may be saved into a folder the run has not made yet (its own --out, or a new one).
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  if (!folder.empty()) std::filesystem::create_directories(folder);
   H5Handle f = create_file(path);
   write_attribute(f.get(), "kind", "drumroll settled bed");
   H5Handle g = create_group(f.get(), "particles");

@@ -59,7 +59,7 @@ def error(q, value, ref):
     return 100 * (value / ref - 1) if relative else value - ref
 
 
-def pareto(root, runs, bands):
+def pareto(root, bands):
     """Each quantity's error (mean over the level's seeds, worst seed as the bar) against the level's
     cost in particle-steps (settling included; wall time depends on the host and its load); the
     publication row's scatter is the seed-to-seed noise."""
@@ -141,7 +141,7 @@ def main(root):
     with open(os.path.join(root, "bands.json"), "w") as f:
         json.dump({"scene": scene, "reference": {q: finite(v) for q, v in ref.items()}, "levels": bands,
                    "missing": missing}, f, indent=1)
-    pareto(root, runs, bands)
+    pareto(root, bands)
     print("\n".join(text))
 
 

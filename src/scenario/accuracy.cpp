@@ -81,10 +81,9 @@ std::vector<Tolerance> parse_accuracy(const std::string& spec) {
 LevelChoice choose_level(const std::vector<Tolerance>& request, const std::string& bands_file) {
   std::ifstream in(bands_file);
   if (!in) {
-    const std::string measured = scenes_with_bands();
     throw InputError("--accuracy: no measured error bands in " + bands_file +
                      " (validation/sweeps/fidelity_bands*.toml and validation/fidelity_bands.py measure them; "
-                     "scenes with bands: " + (measured.empty() ? "none" : measured) + ")");
+                     "scenes with bands: " + scenes_with_bands() + ")");
   }
   nlohmann::json bands;
   try {
@@ -144,10 +143,9 @@ LevelBand level_band(const std::string& level, const std::string& bands_file) {
     }
   }
   if (!levels.is_object() || !levels.contains(level)) {
-    const std::string measured = scenes_with_bands();
     b.text = "not measured for this scene (" + bands_file + " is missing or has no '" + level +
              "'; validation/sweeps/fidelity_bands*.toml measure the bands; scenes with bands: " +
-             (measured.empty() ? "none" : measured) + ")";
+             scenes_with_bands() + ")";
     return b;
   }
   const nlohmann::json& l = levels[level];
@@ -178,7 +176,7 @@ std::string scenes_with_bands() {
   std::sort(scenes.begin(), scenes.end());
   std::string s;
   for (const std::string& n : scenes) s += (s.empty() ? "" : ", ") + n;
-  return s;
+  return s.empty() ? "none" : s;
 }
 
 }  // namespace drumroll

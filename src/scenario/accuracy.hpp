@@ -42,7 +42,7 @@ LevelBand level_band(const std::string& level, const std::string& bands_file);
 // The bands file of SCENE in this source tree: validation/report/fidelity_bands/SCENE/bands.json.
 std::string bands_file_for(const std::string& scene);
 
-// The scenes of this source tree that have a bands file, sorted ("" when none).
+// The scenes of this source tree that have a bands file, sorted ("none" when none).
 std::string scenes_with_bands();
 
 }  // namespace drumroll

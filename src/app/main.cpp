@@ -91,6 +91,9 @@ int main(int argc, char** argv) {
   sweep->add_flag("--table", table_only, "run nothing; gather the table and plot from the case folders");
   sweep->add_flag("--emit-slurm", emit_slurm, "write a Slurm job-array script for the sweep and exit");
   sweep->add_option("--threads", threads, "OpenMP threads per case (default: cores divided among the cases)");
+  bool sweep_accept_other_build = false;
+  sweep->add_flag("--accept-other-build", sweep_accept_other_build,
+                  "resume a case's checkpoint written by another build instead of setting it aside (warns, as run does)");
 
   try {
     app.parse(argc, argv);
@@ -112,6 +115,7 @@ int main(int argc, char** argv) {
       drumroll::sweep::Ranks ranks(&argc, &argv);
       drumroll::sweep::SweepOptions opt;
       opt.exe = exe, opt.table_only = table_only, opt.threads_per_case = threads;
+      opt.accept_other_build = sweep_accept_other_build;
       if (case_option->count() > 0) opt.only_case = only_case;
       return drumroll::sweep::run_sweep(spec, opt, ranks, std::cerr);
     }

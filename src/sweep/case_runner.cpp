@@ -73,11 +73,12 @@ std::string set_aside(const std::string& path) {
 }
 
 // A case stopped with a checkpoint (SIGTERM, or output.checkpoint_every) continues from it when
-// the checkpoint is of this build and this case's scenario; one of another build or scenario is
-// set aside (`note` says so) and the case starts again. If the case's scenario does not load (a
+// the checkpoint is of this case's scenario and of this build (or of any build, with
+// `accept_other_build`); one it cannot continue is set aside (`note` says so) and the case starts again. If the case's scenario does not load (a
 // typo in the base scenario or a bad value), whose checkpoint it is cannot be told: it stays, and
 // the case is started to resume it, so that the run stops on that same error and reports it.
-bool resumable(const SweepSpec& spec, const Case& c, const std::string& dir, std::string& note) {
+bool resumable(const SweepSpec& spec, const Case& c, const std::string& dir, bool accept_other_build,
+               std::string& note) {
   const std::string path = restart::checkpoint_path(dir);
   if (!fs::exists(path)) return false;
   Scenario s;
@@ -87,7 +88,8 @@ bool resumable(const SweepSpec& spec, const Case& c, const std::string& dir, std
     return true;
   }
   try {
-    restart::check_compatible(restart::read_checkpoint_header(path), path, DRUMROLL_VERSION, s.state_keys);
+    note = restart::check_compatible(restart::read_checkpoint_header(path), path, DRUMROLL_VERSION, s.state_keys,
+                                     accept_other_build);
     return true;
   } catch (const restart::CheckpointError& e) {
     std::string why = e.what();
@@ -98,18 +100,20 @@ bool resumable(const SweepSpec& spec, const Case& c, const std::string& dir, std
 }
 }  // namespace
 
-CaseJob start_case(const std::string& exe, const SweepSpec& spec, const Case& c, int threads) {
+CaseJob start_case(const std::string& exe, const SweepSpec& spec, const Case& c, int threads,
+                   bool accept_other_build) {
   CaseJob job{c, spec.out_dir + "/" + c.name};
   fs::create_directories(job.dir);
   fs::remove(job.dir + "/result.json");
-  const bool resume = resumable(spec, c, job.dir, job.note);
+  const bool resume = resumable(spec, c, job.dir, accept_other_build, job.note);
   nlohmann::json about = {{"case", c.index}, {"sweep", spec.file}, {"base", spec.base_scenario},
                           {"overrides", overrides_json(c.overrides())}};
-  if (!job.note.empty()) about["checkpoint_set_aside"] = job.note;
+  if (!job.note.empty()) about[resume ? "checkpoint_of_other_build" : "checkpoint_set_aside"] = job.note;
   write_json_atomically(job.dir + "/case.json", about);
   std::vector<std::string> args = {exe, "run", spec.base_scenario, resume ? "--resume" : "--out", job.dir, "--quiet",
                                    "--threads", std::to_string(threads)};
   for (const Override& o : c.overrides()) args.insert(args.end(), {"--set", o.key + "=" + o.value});
+  if (resume && accept_other_build) args.push_back("--accept-other-build");
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

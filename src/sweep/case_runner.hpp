@@ -22,8 +22,10 @@ struct CaseJob {
 // with other overrides).
 nlohmann::json finished_result(const Case& c, const std::string& dir);
 
-// Starts the case; `exe` is the drumroll binary.
-CaseJob start_case(const std::string& exe, const SweepSpec& spec, const Case& c, int threads);
+// Starts the case; `exe` is the drumroll binary. With `accept_other_build` a checkpoint of another
+// build of the same scenario is resumed (the case's log and case.json say so) instead of set aside.
+CaseJob start_case(const std::string& exe, const SweepSpec& spec, const Case& c, int threads,
+                   bool accept_other_build = false);
 
 // Called once the child exited with `wait_status`: writes and returns DIR/result.json.
 nlohmann::json finish_case(const CaseJob& job, int wait_status);

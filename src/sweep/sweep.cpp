@@ -59,7 +59,7 @@ bool run_pool(const SweepSpec& spec, const SweepOptions& o, std::vector<Case> to
   bool stopping = false;
   while (next < todo.size() || !running.empty()) {
     while (!g_stop && next < todo.size() && static_cast<int>(running.size()) < parallel) {
-      CaseJob job = start_case(o.exe, spec, todo[next++], threads);
+      CaseJob job = start_case(o.exe, spec, todo[next++], threads, o.accept_other_build);
       log << "sweep: started " << job.c.name << " (" << threads << " thread" << (threads > 1 ? "s" : "") << ")";
       for (const Override& p : job.c.parameters) log << " " << p.key << "=" << p.value;
       log << std::endl;

@@ -16,6 +16,7 @@ struct SweepOptions {
   std::optional<int> only_case;   // run just this case (a Slurm array task)
   bool table_only = false;        // run nothing; gather the table from the case folders
   int threads_per_case = 0;       // overrides the sweep file when > 0
+  bool accept_other_build = false;  // resume checkpoints another build wrote (run --accept-other-build)
 };
 
 // Returns the process exit code: 0 when every case ran (whatever its result), 130 if interrupted.

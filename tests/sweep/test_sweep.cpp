@@ -12,6 +12,7 @@
 #include <sstream>
 #include <thread>
 
+#include "restart/checkpoint_file.hpp"
 #include "scenario/input_error.hpp"
 #include "sweep/sweep_spec.hpp"
 
@@ -304,4 +305,40 @@ TEST_CASE("a checkpoint of another scenario is set aside and not deleted and the
   CHECK_THAT(slurp(log), Catch::Matchers::Contains("contact.friction") && Catch::Matchers::Contains("set aside as " + aside.string()));
   std::ifstream in((dir / "out" / "case_0000" / "summary.json").string());
   CHECK(nlohmann::json::parse(in).value("resumed_at_s", nlohmann::json::array()).empty());
+}
+
+TEST_CASE("a checkpoint of another build is set aside, or resumed with --accept-other-build", "[sweep]") {
+  const std::string file = write_sweep("other_build", checkpointed_case("0.5"));
+  const fs::path dir = fs::path(file).parent_path();
+  const fs::path case_dir = dir / "out" / "case_0000";
+  const std::string checkpoint = (case_dir / "checkpoint.h5").string();
+  REQUIRE(sh(std::string(DRUMROLL_BINARY) + " sweep " + file + " 2>/dev/null") == 0);
+  const std::string other = "rev 0123456789ab; GNU 99.1.0; -march=x86-64; flags -O2; bullet-float64 3.17; eigen 3.3.9";
+  const auto as_other_build = [&] {
+    restart::Checkpoint c = restart::read_checkpoint(checkpoint);
+    c.header.build = other;
+    restart::write_checkpoint(checkpoint, c.header, c.state);
+    fs::remove(case_dir / "result.json");  // the case is unfinished again
+  };
+  const auto resumes = [&] {
+    std::ifstream in((case_dir / "summary.json").string());
+    return nlohmann::json::parse(in).value("resumed_at_s", nlohmann::json::array()).size();
+  };
+
+  as_other_build();
+  const std::string log = (dir / "rerun.log").string();
+  REQUIRE(sh(std::string(DRUMROLL_BINARY) + " sweep " + file + " 2>" + log) == 0);
+  CHECK_THAT(slurp(log), Catch::Matchers::Contains("another build") && Catch::Matchers::Contains("set aside"));
+  CHECK(fs::exists(checkpoint + ".superseded"));
+  CHECK(resumes() == 0);
+
+  as_other_build();
+  REQUIRE(sh(std::string(DRUMROLL_BINARY) + " sweep " + file + " --accept-other-build 2>" + log) == 0);
+  CHECK(table(file)[0]["status"] == "completed");
+  CHECK(resumes() == 1);
+  CHECK_THAT(slurp(log), Catch::Matchers::Contains(other) && Catch::Matchers::Contains("may differ"));
+  CHECK_THAT(slurp((case_dir / "log.txt").string()), Catch::Matchers::Contains("warning") && Catch::Matchers::Contains(other));
+  std::ifstream about((case_dir / "case.json").string());
+  CHECK(nlohmann::json::parse(about).contains("checkpoint_of_other_build"));
+  CHECK_FALSE(fs::exists(checkpoint + ".superseded.2"));
 }

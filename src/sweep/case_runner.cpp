@@ -50,6 +50,14 @@ std::string last_error_line(const std::string& log) {
   return last;
 }
 
+std::string last_line(const std::string& log) {
+  std::ifstream in(log);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  return last;
+}
+
 }  // namespace
 
 nlohmann::json finished_result(const Case& c, const std::string& dir) {
@@ -147,6 +155,10 @@ nlohmann::json finish_case(const CaseJob& job, int wait_status) {
     const int sig = WTERMSIG(wait_status);
     r["status"] = (sig == SIGINT || sig == SIGTERM || sig == SIGKILL) ? "interrupted" : "failed";
     r["message"] = "terminated by signal " + std::to_string(sig);
+  } else if (code == 130) {
+    // The run caught the signal and stopped itself (while settling it leaves no summary): redo.
+    r["status"] = "interrupted";
+    r["message"] = last_line(job.dir + "/log.txt");
   } else if (code == 2 || s.is_null()) {
     r["status"] = "failed";
     r["message"] = last_error_line(job.dir + "/log.txt");

@@ -14,6 +14,7 @@
 
 #include "restart/checkpoint_file.hpp"
 #include "scenario/input_error.hpp"
+#include "sweep/case_runner.hpp"
 #include "sweep/sweep_spec.hpp"
 
 extern char** environ;
@@ -212,6 +213,33 @@ TEST_CASE("a case stopped by SIGTERM continues from its checkpoint when the swee
   CHECK(s["resumed_at_s"].size() == 1);
   CHECK(s["resumed_at_s"][0].get<double>() > 0.0);
   for (const auto& c : table(file)) CHECK(c["status"] == "completed");
+}
+
+TEST_CASE("a case stopped by SIGTERM while settling is interrupted, not failed, and runs again", "[sweep]") {
+  // A bed that cannot settle early (settle_speed 0) keeps the case in its settling for seconds.
+  const std::string file = write_sweep("term_settling", R"(
+[set]
+"particles.count" = 1500
+"particles.settle_time" = 5.0
+"particles.settle_speed" = 1e-12
+"simulation.t_end" = 0.05
+[vary]
+"contact.friction" = [0.5]
+)");
+  const fs::path out = fs::path(file).parent_path() / "out";
+  const pid_t sweep_pid = spawn_sweep_in_own_group(file);
+  const fs::path log = out / "case_0000" / "log.txt";
+  for (int i = 0; i < 3000 && !fs::exists(log); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  REQUIRE_FALSE(fs::exists(out / "case_0000" / "run.h5"));  // still settling
+  REQUIRE(::kill(sweep_pid, SIGTERM) == 0);
+  int status = 0;
+  waitpid(sweep_pid, &status, 0);
+  std::ifstream in((out / "case_0000" / "result.json").string());
+  const nlohmann::json r = nlohmann::json::parse(in);
+  CHECK(r["status"] == "interrupted");
+  CHECK_THAT(r["message"].get<std::string>(), Catch::Matchers::Contains("while settling"));
+  CHECK(sweep::finished_result(sweep::expand_cases(sweep::load_sweep(file))[0], (out / "case_0000").string()).is_null());
 }
 
 TEST_CASE("a failed case is reported in the table and does not stop the others", "[sweep]") {

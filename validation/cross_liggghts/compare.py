@@ -5,10 +5,14 @@ Over the second half of the rotation: mean translational and rotational kinetic 
 power the drum puts in (LIGGGHTS: -T_z omega from the grains' torque on the mesh; drumroll: the
 rate of the walls' work, and its ledger's dissipation rate) and the dynamic angle of repose (the
 slope of the bed's free surface: in 1.5 mm bins across the middle 60 % of the bed's width, the
-95th percentile height of the grains away from the end caps, fitted with a line; mean over the
-snapshots). Writes table.md and surface.png into the report folder.
+95th percentile height of the grains within Z_KEEP of the drum's middle (default 0.08 m: away
+from the end caps of the 0.2 m drum), fitted with a line; mean over the snapshots). Given the
+bed's MASS [kg], also the power from the bed's centroid in both codes: in steady flow the drum's
+torque balances the weight's about the axis, so the drum puts in omega M g |x_c| (x_c the
+centroid's horizontal offset from the axis; grains of equal mass). Writes table.md and
+surface.png into the report folder. bench/sq_anchor.sh uses it for its super-quadric drum slice.
 
-    /usr/bin/python3 validation/cross_liggghts/compare.py validation/report/cross_liggghts OMEGA
+    /usr/bin/python3 validation/cross_liggghts/compare.py validation/report/cross_liggghts OMEGA [Z_KEEP [MASS]]
 """
 import os
 import sys
@@ -21,8 +25,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
-def surface_angle(x, y, z):
-    keep = np.abs(z) < 0.08
+def surface_angle(x, y, z, z_keep):
+    keep = np.abs(z) < z_keep
     x, y = x[keep], y[keep]
     lo, hi = np.percentile(x, 2), np.percentile(x, 98)
     mid, half = 0.5 * (lo + hi), 0.3 * (hi - lo)
@@ -62,8 +66,13 @@ def liggghts_frames(path):
     return frames
 
 
-def main(out, omega):
-    omega = float(omega)
+def centroid_power(frames, omega, mass):
+    """omega M g |x_c| per frame (x_c: the mean of the grains' x, the axis at x = 0)."""
+    return np.array([omega * mass * 9.81 * abs(np.mean(x)) for x in frames])
+
+
+def main(out, omega, z_keep=0.08, mass=None):
+    omega, z_keep = float(omega), float(z_keep)
     lg = np.loadtxt(os.path.join(out, "liggghts", "series.txt"), skiprows=1)
     t_l, ket_l, ker_l, tq_l = lg.T
     t_end = t_l[-1]
@@ -82,11 +91,17 @@ def main(out, omega):
     p_loss_d = np.polyfit(t_d[win_d], lost[win_d], 1)[0]
     p_in_l = float(np.mean(-tq_l[win_l] * omega))
 
-    ang_d = [surface_angle(p[:, 0], p[:, 1], p[:, 2]) for t, p in snaps if t >= 0.5 * t_end]
+    ang_d = [surface_angle(p[:, 0], p[:, 1], p[:, 2], z_keep) for t, p in snaps if t >= 0.5 * t_end]
     frames = liggghts_frames(os.path.join(out, "liggghts", "dump.positions"))
-    ang_l = [surface_angle(fr["x"], fr["y"], fr["z"]) for t, fr in frames if t >= 0.5 * t_end - 1e-9]
+    ang_l = [surface_angle(fr["x"], fr["y"], fr["z"], z_keep) for t, fr in frames if t >= 0.5 * t_end - 1e-9]
 
     slope_error = lambda t, c: block_error(t, np.gradient(c, t))
+    centroid_rows = []
+    if mass is not None:
+        pc_d = centroid_power([p[:, 0] for t, p in snaps if t >= 0.5 * t_end], omega, float(mass))
+        pc_l = centroid_power([fr["x"] for t, fr in frames if t >= 0.5 * t_end - 1e-9], omega, float(mass))
+        centroid_rows = [("power from the bed's centroid, omega M g x_c [W]", np.mean(pc_d), np.mean(pc_l),
+                          np.std(pc_d, ddof=1) / np.sqrt(len(pc_d)), np.std(pc_l, ddof=1) / np.sqrt(len(pc_l)))]
     rows = [  # name, drumroll, LIGGGHTS, their standard errors
         ("mean translational kinetic energy [J]", np.mean(ket_d[win_d]), np.mean(ket_l[win_l]),
          block_error(t_d[win_d], ket_d[win_d]), block_error(t_l[win_l], ket_l[win_l])),
@@ -95,6 +110,7 @@ def main(out, omega):
         ("power put in by the drum [W]", p_in_d, p_in_l,
          slope_error(t_d[win_d], s["work_walls"][win_d]), block_error(t_l[win_l], -tq_l[win_l] * omega)),
         ("dissipation rate (drumroll ledger) [W]", p_loss_d, float("nan"), slope_error(t_d[win_d], lost[win_d]), float("nan")),
+        *centroid_rows,
         ("dynamic angle of repose [deg]", np.mean([a for a, _ in ang_d]), np.mean([a for a, _ in ang_l]),
          np.std([a for a, _ in ang_d], ddof=1) / np.sqrt(len(ang_d)), np.std([a for a, _ in ang_l], ddof=1) / np.sqrt(len(ang_l))),
     ]
@@ -125,4 +141,4 @@ def main(out, omega):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1], sys.argv[2])
+    main(*sys.argv[1:5])

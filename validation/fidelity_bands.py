@@ -7,12 +7,22 @@ quantity, with the scene they were measured on: drumroll applies a band only to 
 scene, the folder's name) and pareto.png (each quantity's error against the cost, the levels
 marked); cases that have not finished are listed and left out.
 
+A finished case is also kept beside its folder as CASE_result.json, CASE_summary.json and
+CASE_series.h5 (the time series alone, a few hundred kB), which the repository holds: the case
+folders (checkpoints, full outputs) are not committed, so the table is made from the kept files
+and the sweep's remaining cases can run in another clone (`drumroll sweep ... --case N`, for the
+cases the table lists as not finished).
+
 Usage: /usr/bin/python3 validation/fidelity_bands.py SWEEP_DIR
 """
+import glob
 import json
 import math
 import os
+import shutil
 import sys
+
+import h5py
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from timeline_report import EVENTS, load, peaks, rest_time  # noqa: E402
@@ -93,19 +103,67 @@ def pareto(root, bands):
     fig.savefig(os.path.join(root, "pareto.png"), dpi=110)
 
 
+FINISHED = ("completed", "stopped")
+
+
+def keep(root):
+    """Writes the kept files of every finished case folder (see the module's doc)."""
+    for result in sorted(glob.glob(os.path.join(root, "case_*", "result.json"))):
+        case = os.path.dirname(result)
+        with open(result) as f:
+            status = json.load(f).get("status")
+        if status not in FINISHED or not os.path.exists(os.path.join(case, "summary.json")):
+            continue
+        shutil.copyfile(result, case + "_result.json")
+        shutil.copyfile(os.path.join(case, "summary.json"), case + "_summary.json")
+        with h5py.File(os.path.join(case, "run.h5"), "r") as src, h5py.File(case + "_series.h5", "w") as dst:
+            src.copy("series", dst)
+
+
+def cases_of(root):
+    """Every case the folder knows of, finished or not: the kept results, then the case folders
+    (a folder's result.json over a kept one of the same case; a folder without one is running or
+    was stopped)."""
+    found = {}
+    for kept in glob.glob(os.path.join(root, "case_*_result.json")):
+        with open(kept) as f:
+            r = json.load(f)
+        found[r["name"]] = r
+    for case in glob.glob(os.path.join(root, "case_*" + os.sep)):
+        name = os.path.basename(os.path.dirname(case))
+        result = os.path.join(case, "result.json")
+        if os.path.exists(result):
+            with open(result) as f:
+                found[name] = json.load(f)
+        elif name not in found:
+            with open(os.path.join(case, "case.json")) as f:
+                c = json.load(f)
+            found[name] = {"name": name, "parameters": c["overrides"], "status": "not finished"}
+    sweep = os.path.join(root, "sweep.json")  # the sweep's table names the cases not started
+    if os.path.exists(sweep):
+        with open(sweep) as f:
+            for c in json.load(f)["cases"]:
+                if c["name"] not in found:
+                    found[c["name"]] = {"name": c["name"], "status": "not run", "parameters": {
+                        k: c[k] for k in ("simulation.fidelity", "particles.seed")}}
+    return [found[k] for k in sorted(found)]
+
+
 def main(root):
-    with open(os.path.join(root, "sweep.json")) as f:
-        cases = json.load(f)["cases"]
+    keep(root)
     scene = os.path.basename(os.path.abspath(root))
     runs, missing = {lvl: [] for lvl in LEVELS}, []
-    for c in cases:
-        c["simulation.fidelity"] = str(c["simulation.fidelity"]).strip("'\"")  # the table keeps the TOML literal
-        if c.get("status") not in ("completed", "stopped"):
-            missing.append("%s (%s, seed %s: %s)" % (c["name"], c["simulation.fidelity"], c["particles.seed"], c.get("status")))
+    for c in cases_of(root):
+        p = c["parameters"]
+        level, seed = str(p["simulation.fidelity"]).strip("'\""), p["particles.seed"]  # TOML literals
+        if c.get("status") not in FINISHED:
+            missing.append("%s (%s, seed %s: %s)" % (c["name"], level, seed, c.get("status")))
             continue
-        runs[c["simulation.fidelity"]].append(dict(metrics(root, c["name"]), seed=c["particles.seed"]))
+        runs[level].append(dict(metrics(root, c["name"]), seed=seed))
     if not runs["publication"]:
-        sys.exit("no publication case has finished: nothing to measure the levels against")
+        done = ", ".join("%s seed %s" % (lvl, r["seed"]) for lvl in LEVELS for r in runs[lvl])
+        sys.exit("no publication case has finished: nothing to measure the levels against (finished: %s; "
+                 "not finished: %s)" % (done or "none", "; ".join(missing) or "none"))
     ref = {q: nanmean([r[q] for r in runs["publication"]]) for q in QUANTITIES}
     bands = {}
     lines = ["| level | seeds | " + " | ".join("%s error%s" % (q.replace("_", " "), " [%s]" % QUANTITIES[q][0] if QUANTITIES[q][0] else "")

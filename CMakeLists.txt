@@ -102,15 +102,17 @@ if(MPI_CXX_FOUND)
   target_link_libraries(drumroll_core PUBLIC MPI::MPI_CXX)
 endif()
 
+# Large blocks on transparent huge pages (src/app/huge_pages.cpp): the executables only.
+add_library(drumroll_huge_pages OBJECT src/app/huge_pages.cpp)
 add_executable(drumroll src/app/main.cpp)
-target_link_libraries(drumroll PRIVATE drumroll_core CLI11::CLI11)
+target_link_libraries(drumroll PRIVATE drumroll_core drumroll_huge_pages CLI11::CLI11)
 
 # Tests: one Catch2 binary; ctest entries by tag so the default suite and the long suite are
 # separate labels (`ctest -L default`, `ctest -L long`).
 enable_testing()
 file(GLOB_RECURSE DRUMROLL_TESTS CONFIGURE_DEPENDS tests/*.cpp)
 add_executable(drumroll_tests ${DRUMROLL_TESTS})
-target_link_libraries(drumroll_tests PRIVATE drumroll_core Catch2::Catch2)
+target_link_libraries(drumroll_tests PRIVATE drumroll_core drumroll_huge_pages Catch2::Catch2)
 target_include_directories(drumroll_tests PRIVATE tests)
 target_compile_definitions(drumroll_tests PRIVATE
   DRUMROLL_SOURCE_DIR="${CMAKE_SOURCE_DIR}" DRUMROLL_BINARY="$<TARGET_FILE:drumroll>")
@@ -122,6 +124,6 @@ file(GLOB DRUMROLL_BENCH CONFIGURE_DEPENDS bench/*.cpp validation/checks/*.cpp)
 foreach(src ${DRUMROLL_BENCH})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE drumroll_core CLI11::CLI11)
+  target_link_libraries(${name} PRIVATE drumroll_core drumroll_huge_pages CLI11::CLI11)
   target_compile_definitions(${name} PRIVATE DRUMROLL_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 endforeach()

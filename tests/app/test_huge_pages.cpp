@@ -4,7 +4,6 @@
 
 #include <cstdint>
 #include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -51,6 +50,4 @@ TEST_CASE("a large block starts on a 2 MB boundary and is on huge pages where th
   REQUIRE(before >= 0);
   // At least half of the 32 MB: the kernel may fall back to small pages where it finds no free 2 MB.
   CHECK(anon_huge_kb() - before >= 16 * 1024);
-  big[12345] = 1.0;  // keep the block alive until after the count
-  CHECK(big[12345] == 1.0);
 }

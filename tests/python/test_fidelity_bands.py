@@ -3,6 +3,7 @@ its folder, and makes the table from them once the folder is gone (case folders 
 committed; a long sweep finishes over several clones)."""
 import importlib.util
 import json
+import shutil
 import sys
 
 import h5py
@@ -55,9 +56,7 @@ def test_kept_files_hold_the_series_and_stand_in_for_a_removed_folder(tmp_path):
     for kept in ("result", "summary"):
         assert (tmp_path / ("case_0000_%s.json" % kept)).exists()
     direct = fidelity_bands.metrics(str(tmp_path), "case_0000")
-    for f in (tmp_path / "case_0000").iterdir():
-        f.unlink()
-    (tmp_path / "case_0000").rmdir()
+    shutil.rmtree(tmp_path / "case_0000")
     kept = fidelity_bands.metrics(str(tmp_path), "case_0000")
     assert kept == direct
     assert kept["event_1"] == pytest.approx(350, abs=1)
@@ -69,9 +68,7 @@ def test_the_table_comes_from_kept_cases_and_lists_the_unfinished(tmp_path):
     finished_case(tmp_path, "case_0001", "publication", 1, 0.20, 0.14)
     fidelity_bands.keep(str(tmp_path))
     for name in ("case_0000", "case_0001"):
-        for f in (tmp_path / name).iterdir():
-            f.unlink()
-        (tmp_path / name).rmdir()
+        shutil.rmtree(tmp_path / name)
     running_case(tmp_path, "case_0002", "publication", 2)
     fidelity_bands.main(str(tmp_path))
     bands = json.loads((tmp_path / "bands.json").read_text())

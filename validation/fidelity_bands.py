@@ -173,6 +173,10 @@ def main(root):
         if not runs[lvl]:
             continue
         errs = {q: [error(q, r[q], ref[q]) for r in runs[lvl]] for q in QUANTITIES}
+        if lvl == "publication" and len(runs[lvl]) < 2:
+            # One seed against itself says nothing of the seed-to-seed scatter, the publication
+            # level's band: not measured until a second seed is in.
+            errs = {q: [float("nan")] for q in QUANTITIES}
         bands[lvl] = {"seeds": [r["seed"] for r in runs[lvl]],
                       "expected_error": {q: {"mean": finite(nanmean(v)), "worst": finite(worst(v)),
                                              "unit": QUANTITIES[q][0] or "absolute"} for q, v in errs.items()},
@@ -191,7 +195,10 @@ def main(root):
             "Each level's seeds against the mean of the %d publication seeds (%s). Errors: mean over the "
             "level's seeds (the publication row: each seed against the mean, its scatter), worst seed "
             "in brackets; distance and dissipated energy in per cent, times in ms, the share absolute." %
-            (len(runs["publication"]), reference), ""] + lines
+            (len(runs["publication"]), reference)
+            + (" With one publication seed its scatter (the publication row) is not measured, and the other "
+               "levels' errors leave out how far that seed is from the mean of many." if len(runs["publication"]) < 2 else ""),
+            ""] + lines
     if missing:
         text += ["", "Not finished: " + "; ".join(missing)]
     with open(os.path.join(root, "bands.md"), "w") as f:

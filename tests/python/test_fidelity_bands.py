@@ -75,6 +75,8 @@ def test_the_table_comes_from_kept_cases_and_lists_the_unfinished(tmp_path):
     assert bands["levels"]["draft"]["expected_error"]["distance"]["mean"] == pytest.approx(10.0)
     assert bands["levels"]["draft"]["expected_error"]["dissipated"]["mean"] == pytest.approx(100 * (0.15 / 0.14 - 1))
     assert bands["missing"] == ["case_0002 (publication, seed 2: not finished)"]
+    # one publication seed: its own scatter is not measured (null), never a zero band
+    assert bands["levels"]["publication"]["expected_error"]["distance"]["worst"] is None
     assert (tmp_path / "pareto.png").exists()
 
 

@@ -34,6 +34,17 @@ void Particles::reserve(std::size_t n) {
   r(energy.wall_work);
 }
 
+void Particles::truncate(std::size_t n) {
+  if (n > size()) throw std::invalid_argument("Particles::truncate: more grains than there are");
+  auto r = [n](auto& v) { v.resize(n); };
+  r(state.x), r(state.v), r(state.omega), r(state.q), r(state.f), r(state.torque);
+  r(state.v_end), r(state.omega_end);
+  r(props.mass), r(props.inv_mass), r(props.inertia), r(props.inv_inertia);
+  r(props.bound_radius), r(props.shape), r(props.half_axes), r(props.blockiness), r(props.id);
+  for (auto& d : energy.dissipated) r(d);
+  r(energy.wall_work);
+}
+
 void Particles::push_common(double mass, const Vec3& inertia, double bound_radius,
                             ShapeKind shape, const Vec3& half_axes, double blockiness,
                             const Vec3& x, const Vec3& v, const Vec3& omega, const Quat& q) {

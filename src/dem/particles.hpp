@@ -79,6 +79,9 @@ class Particles {
   // Appends all grains of `other` (their ids continue this set's numbering; ledger zeroed).
   void append(const Particles& other);
 
+  // Keeps the first n grains (n <= size()), dropping the rest from every per-particle array.
+  void truncate(std::size_t n);
+
   // Reorders every per-particle array: new slot i takes old slot new_to_old[i].
   void permute(const std::vector<std::int32_t>& new_to_old);
 

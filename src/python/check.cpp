@@ -34,8 +34,17 @@ void bind_check(py::module_& m) {
       .def_readonly("steps_per_second", &CheckForecast::steps_per_second, "[1/s]")
       .def_readonly("particle_steps_per_second", &CheckForecast::particle_steps_per_second, "[1/s]")
       .def_readonly("packed_steps_per_second", &CheckForecast::packed_steps_per_second,
-                    "the rate once the bed has settled: the burst's, with what contacts add (timed on the same "
-                    "grains packed and spread apart); 0 for a bed that needs no settling [1/s]")
+                    "the rate once the bed has settled: the burst's, with what contacts add (a sample of its "
+                    "grains settled in a box, tiled to the scene's count and timed held in place, against the "
+                    "grains held apart); 0 for a bed that needs no settling [1/s]")
+      .def_readonly("fall_time", &CheckForecast::fall_time,
+                    "the loose bed's highest grain falling to its lowest one's height: counted at the burst's "
+                    "rate, the rest at the settled rate [s]")
+      .def_readonly("sample_grains", &CheckForecast::sample_grains, "grains in the settled sample (0: none)")
+      .def_readonly("sample_settle_time", &CheckForecast::sample_settle_time, "simulated time it settled for [s]")
+      .def_readonly("sample_seconds", &CheckForecast::sample_seconds, "wall time its settling took [s]")
+      .def_readonly("pairs_per_grain", &CheckForecast::pairs_per_grain,
+                    "pairs within bounding reach per grain in the settled sample, its walls counted as grains")
       .def_readonly("run_seconds", &CheckForecast::run_seconds,
                     "forecast wall time of the whole run, settling included at most [s]")
       .def("__repr__", [](const CheckForecast& f) {

@@ -4,9 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <ostream>
 
 #include "run/run_scene.hpp"
+#include "run/settled_sample.hpp"
 
 namespace drumroll {
 
@@ -39,32 +42,15 @@ Burst timed_burst(dem::World& world, coupling::ContainerMotion* motion, double s
   return b;
 }
 
-// The scene's grains on a lattice, for timing what contacts add once the bed has settled: a
-// generated bed is timed as generated, loose, with almost no contacts, while the run spends its
-// steps on the packed bed. Every grain keeps its shape, scaled to the largest bounding radius
-// (a contact's cost depends on the shapes, not the sizes), on a body-centred cubic lattice:
-// `spacing` 1 puts each in contact with its 8 nearest neighbours (a settled random packing has
-// about 6 contacts and more pairs within a neighbour skin), 1.5 leaves none; at rest, without
-// gravity or walls.
-std::unique_ptr<dem::World> lattice_probe(const dem::World& world, const Scenario& s, double spacing) {
-  dem::Particles p = world.particles();
-  const std::size_t n = p.size();
-  const double rb = *std::max_element(p.props.bound_radius.begin(), p.props.bound_radius.end());
-  const double a = 4.0 * rb * spacing * (1.0 - 1e-4) / std::sqrt(3.0);  // at 1: neighbours 1e-4 into contact
-  const auto cells = static_cast<std::size_t>(std::ceil(std::cbrt(0.5 * static_cast<double>(n))));
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::size_t c = i / 2, corner = i % 2;
-    const Vec3 at(static_cast<double>(c % cells), static_cast<double>((c / cells) % cells), static_cast<double>(c / (cells * cells)));
-    p.state.x[i] = a * (at + Vec3::Constant(0.5 * static_cast<double>(corner)));
-    p.state.v[i] = p.state.v_end[i] = p.state.omega[i] = p.state.omega_end[i] = Vec3::Zero();
-    p.props.half_axes[i] *= rb / p.props.bound_radius[i];
-    p.props.bound_radius[i] = rb;
-  }
-  dem::WorldSettings ws = world.settings();
-  ws.gravity = Vec3::Zero();
-  auto probe = std::make_unique<dem::World>(std::move(p), std::vector<dem::Wall>{}, s.particle_law, s.wall_law, ws);
-  probe->initialize();
-  return probe;
+// How long the loose bed's highest grain takes to fall to its lowest one's height [s]: the time
+// a generated bed spends loose before it lands (0 without gravity).
+double fall_time(const dem::World& world) {
+  const Vec3 g = world.settings().gravity;
+  if (!(g.norm() > 0) || world.particles().empty()) return 0;
+  const Vec3 up = -g.normalized();
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (const Vec3& x : world.particles().state.x) lo = std::min(lo, x.dot(up)), hi = std::max(hi, x.dot(up));
+  return std::sqrt(2.0 * (hi - lo) / g.norm());
 }
 
 }  // namespace
@@ -93,6 +79,12 @@ CheckReport check_scenario(const Scenario& s, const CheckOptions& options, std::
   r.may_end_early = motion && s.stop.end_run;
 
   if (options.burst_seconds > 0 && r.stepped_grains > 0) {
+    // The sample is taken before the burst moves the grains, so that it does not depend on how
+    // many steps the burst made.
+    const bool generated = scene.population.has_value();
+    std::optional<SettledSample> sample;
+    if (generated) sample = settle_sample(world, s);
+    const double fall = fall_time(world);
     const Burst b = timed_burst(world, motion, options.burst_seconds);
     if (b.unstable) {
       r.unstable = true, r.unstable_why = b.why, r.unstable_within_steps = b.steps + 2;
@@ -102,19 +94,29 @@ CheckReport check_scenario(const Scenario& s, const CheckOptions& options, std::
       f.steps_per_second = static_cast<double>(b.steps) / b.seconds;
       f.particle_steps_per_second = f.steps_per_second * static_cast<double>(r.stepped_grains);
       f.run_seconds = static_cast<double>(r.steps + r.settle_steps) / f.steps_per_second;
-      if (scene.needs_settling) {
-        // What contacts add to a step: the same grains packed and spread apart, timed alike. The
-        // time loop runs on the packed bed; settling goes from the loose bed to it, and is counted
-        // with half the addition.
-        const Burst packed = timed_burst(*lattice_probe(world, s, 1.0), nullptr, options.burst_seconds);
-        const Burst apart = timed_burst(*lattice_probe(world, s, 1.5), nullptr, options.burst_seconds);
-        if (!packed.unstable && !apart.unstable && packed.steps > 0 && apart.steps > 0) {
-          const double added = std::max(0.0, packed.seconds / static_cast<double>(packed.steps) -
-                                                 apart.seconds / static_cast<double>(apart.steps));
-          const double loose_step = 1.0 / f.steps_per_second;
-          f.packed_steps_per_second = 1.0 / (loose_step + added);
-          f.run_seconds = static_cast<double>(r.steps) * (loose_step + added) +
-                          static_cast<double>(r.settle_steps) * (loose_step + 0.5 * added);
+      if (sample && sample->tiles) {
+        // What contacts add to a step once the bed has settled: the settled sample tiled to the
+        // scene's count, timed against the grains held apart, scaled from the tiles' pairs to a
+        // large bed's. A generated bed is loose while it falls and settled after: settling (or
+        // the time loop, for a bed poured in the run) is counted at the loose rate for the fall.
+        const Burst tiles = timed_burst(*sample->tiles, nullptr, options.burst_seconds);
+        const Burst apart = timed_burst(*grains_apart(world), nullptr, options.burst_seconds);
+        if (!tiles.unstable && !apart.unstable && tiles.steps > 0 && apart.steps > 0) {
+          const double tiles_added = std::max(0.0, tiles.seconds / static_cast<double>(tiles.steps) -
+                                                       apart.seconds / static_cast<double>(apart.steps));
+          const double added = sample->pairs_per_grain_tiles > 0
+                                   ? tiles_added * sample->pairs_per_grain_bed / sample->pairs_per_grain_tiles
+                                   : 0.0;
+          const double loose_step = 1.0 / f.steps_per_second, settled_step = loose_step + added;
+          const auto fall_steps = static_cast<std::int64_t>(std::ceil(fall / world.dt()));
+          const std::int64_t poured = scene.needs_settling ? r.settle_steps : r.steps;
+          const std::int64_t loose_steps = std::min(poured, fall_steps);
+          f.packed_steps_per_second = 1.0 / settled_step;
+          f.run_seconds = static_cast<double>(loose_steps) * loose_step +
+                          static_cast<double>(r.steps + r.settle_steps - loose_steps) * settled_step;
+          f.fall_time = fall;
+          f.sample_grains = sample->grains, f.sample_settle_time = sample->settle_time;
+          f.sample_seconds = sample->settle_seconds, f.pairs_per_grain = sample->pairs_per_grain_bed;
         }
       }
       r.forecast = f;

@@ -31,8 +31,13 @@ void print_check_report(std::ostream& out, const CheckReport& r) {
     out << "forecast: " << f->steps_per_second << " steps/s (" << f->particle_steps_per_second << " particle-steps/s) on "
         << f->threads << " threads in a " << f->steps << "-step burst of the scene as assembled";
     if (f->packed_steps_per_second > 0)
-      out << ", " << f->packed_steps_per_second << " steps/s once settled (the contacts of its grains packed, timed apart)";
-    out << " -> about " << duration_text(f->run_seconds) << "\n";
+      out << ", " << f->packed_steps_per_second << " steps/s once settled (" << f->sample_grains
+          << " of its grains settled in a box for " << f->sample_settle_time << " s in " << duration_text(f->sample_seconds)
+          << ": " << f->pairs_per_grain << " touching pairs a grain, tiled and timed spinning in place; the loose bed lands in "
+          << f->fall_time << " s)";
+    out << " -> about " << duration_text(f->run_seconds);
+    if (f->run_seconds >= 60) out << " (" << f->run_seconds << " s)";
+    out << "\n";
   }
   out << r.file << ": " << (r.unstable ? "unstable" : "ok") << "\n";
 }

@@ -20,9 +20,16 @@ struct CheckForecast {
   double steps_per_second = 0;
   double particle_steps_per_second = 0;
   // A generated bed only (0 otherwise): the burst's rate with what contacts add to a step once the
-  // bed has settled (timed on the same grains packed and spread apart); the time loop's rate.
-  // Settling is counted with half the addition.
+  // bed has settled (src/run/settled_sample.hpp: a sample of its grains settled in a box, tiled to
+  // the scene's count and timed held in place, against the grains held apart); the time loop's
+  // rate. Settling (or a time loop that pours the bed) is counted at the burst's rate for the
+  // fall and at this rate after.
   double packed_steps_per_second = 0;
+  double fall_time = 0;            // the loose bed's highest grain falling to its lowest one's height [s]
+  std::size_t sample_grains = 0;   // grains in the settled sample
+  double sample_settle_time = 0;   // simulated time it settled for [s]
+  double sample_seconds = 0;       // wall time its settling took [s]
+  double pairs_per_grain = 0;      // pairs within bounding reach per grain of the settled sample, walls as grains
   double run_seconds = 0;         // the run's steps (settling included, at most) [s]
 };
 

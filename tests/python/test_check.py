@@ -1,5 +1,7 @@
 """Scenario.check() is `drumroll check`: the same report, printed the same, and its derived
 quantities as numbers."""
+import math
+
 import pytest
 
 import drumroll
@@ -24,9 +26,13 @@ def test_the_report_gives_grains_step_container_and_cost():
     assert r.particle_steps == 150 * (r.steps + r.settle_steps)
     f = r.forecast
     assert f.threads == 1 and f.steps >= 3 and f.steps_per_second > 0 and f.packed_steps_per_second > 0
-    # The time loop at the settled rate, settling with half of what the contacts add.
+    # Settling at the loose rate while the bed falls and at the settled rate after; the time loop
+    # at the settled rate. The sample is a settled bed: each grain touches a few others.
     loose, packed = 1 / f.steps_per_second, 1 / f.packed_steps_per_second
     assert packed >= loose
-    assert f.run_seconds == pytest.approx(r.steps * packed + r.settle_steps * (loose + packed) / 2)
+    assert 0 < f.fall_time < 0.15 and f.sample_grains == 150 and 0 < f.sample_settle_time <= 0.3
+    assert 1.0 < f.pairs_per_grain < 4.0
+    falling = min(r.settle_steps, math.ceil(f.fall_time / r.dt))
+    assert f.run_seconds == pytest.approx(falling * loose + (r.steps + r.settle_steps - falling) * packed)
     assert r.exit_code == 0 and not r.unstable
     assert "time step" in r.log

@@ -83,7 +83,11 @@ CheckReport check_scenario(const Scenario& s, const CheckOptions& options, std::
     // many steps the burst made.
     const bool generated = scene.population.has_value();
     std::optional<SettledSample> sample;
-    if (generated) sample = settle_sample(world, s);
+    try {
+      if (generated) sample = settle_sample(world, s);
+    } catch (const dem::InstabilityError&) {
+      sample.reset();  // the burst below says whether the scene itself is unstable
+    }
     const double fall = fall_time(world);
     const Burst b = timed_burst(world, motion, options.burst_seconds);
     if (b.unstable) {
@@ -99,24 +103,29 @@ CheckReport check_scenario(const Scenario& s, const CheckOptions& options, std::
         // scene's count, timed against the grains held apart, scaled from the tiles' pairs to a
         // large bed's. A generated bed is loose while it falls and settled after: settling (or
         // the time loop, for a bed poured in the run) is counted at the loose rate for the fall.
-        const Burst tiles = timed_burst(*sample->tiles, nullptr, options.burst_seconds);
-        const Burst apart = timed_burst(*grains_apart(world), nullptr, options.burst_seconds);
-        if (!tiles.unstable && !apart.unstable && tiles.steps > 0 && apart.steps > 0) {
-          const double tiles_added = std::max(0.0, tiles.seconds / static_cast<double>(tiles.steps) -
-                                                       apart.seconds / static_cast<double>(apart.steps));
-          const double added = sample->pairs_per_grain_tiles > 0
-                                   ? tiles_added * sample->pairs_per_grain_bed / sample->pairs_per_grain_tiles
-                                   : 0.0;
-          const double loose_step = 1.0 / f.steps_per_second, settled_step = loose_step + added;
-          const auto fall_steps = static_cast<std::int64_t>(std::ceil(fall / world.dt()));
-          const std::int64_t poured = scene.needs_settling ? r.settle_steps : r.steps;
-          const std::int64_t loose_steps = std::min(poured, fall_steps);
-          f.packed_steps_per_second = 1.0 / settled_step;
-          f.run_seconds = static_cast<double>(loose_steps) * loose_step +
-                          static_cast<double>(r.steps + r.settle_steps - loose_steps) * settled_step;
-          f.fall_time = fall;
-          f.sample_grains = sample->grains, f.sample_settle_time = sample->settle_time;
-          f.sample_seconds = sample->settle_seconds, f.pairs_per_grain = sample->pairs_per_grain_bed;
+        // The probes are the forecast's own worlds: one that cannot be built or stepped (a skin
+        // too wide to space grains apart by) leaves the forecast at the burst's rate.
+        try {
+          const Burst tiles = timed_burst(*sample->tiles, nullptr, options.burst_seconds);
+          const Burst apart = timed_burst(*grains_apart(world), nullptr, options.burst_seconds);
+          if (!tiles.unstable && !apart.unstable && tiles.steps > 0 && apart.steps > 0) {
+            const double tiles_added = std::max(0.0, tiles.seconds / static_cast<double>(tiles.steps) -
+                                                         apart.seconds / static_cast<double>(apart.steps));
+            const double added = sample->pairs_per_grain_tiles > 0
+                                     ? tiles_added * sample->pairs_per_grain_bed / sample->pairs_per_grain_tiles
+                                     : 0.0;
+            const double loose_step = 1.0 / f.steps_per_second, settled_step = loose_step + added;
+            const auto fall_steps = static_cast<std::int64_t>(std::ceil(fall / world.dt()));
+            const std::int64_t poured = scene.needs_settling ? r.settle_steps : r.steps;
+            const std::int64_t loose_steps = std::min(poured, fall_steps);
+            f.packed_steps_per_second = 1.0 / settled_step;
+            f.run_seconds = static_cast<double>(loose_steps) * loose_step +
+                            static_cast<double>(r.steps + r.settle_steps - loose_steps) * settled_step;
+            f.fall_time = fall;
+            f.sample_grains = sample->grains, f.sample_settle_time = sample->settle_time;
+            f.sample_seconds = sample->settle_seconds, f.pairs_per_grain = sample->pairs_per_grain_bed;
+          }
+        } catch (const dem::InstabilityError&) {
         }
       }
       r.forecast = f;

@@ -160,6 +160,8 @@ LevelBand level_band(const std::string& level, const std::string& bands_file) {
     o << (first ? " " : ", ") << q << " " << e.at("worst").get<double>() << (unit == "absolute" ? "" : " " + unit);
     first = false;
   }
+  // The publication level from one seed: a seed against itself has no scatter to show.
+  if (first) o << " none measured yet (a level's own seed scatter needs two seeds or more)";
   b.text = o.str();
   return b;
 }

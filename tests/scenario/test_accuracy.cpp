@@ -92,3 +92,17 @@ TEST_CASE("bands are looked up per scene, and a scene without them says which sc
   CHECK_THROWS_WITH(choose_level(parse_accuracy("distance=2%"), bands_file_for("no_such_scene")),
                     Contains("no_such_scene/bands.json") && Contains("scenes with bands: "));
 }
+
+TEST_CASE("a level measured from one seed has no band to show and is never chosen", "[scenario]") {
+  const std::string path = (std::filesystem::temp_directory_path() / "accuracy_one_seed.json").string();
+  std::ofstream(path) << R"({"levels": {
+    "publication": {"seeds": [1], "particle_steps": 9e12, "expected_error": {
+        "distance": {"mean": null, "worst": null, "unit": "%"}}},
+    "design": {"seeds": [1, 2], "particle_steps": 2e12, "expected_error": {
+        "distance": {"mean": 1, "worst": 1.8, "unit": "%"}}}}})";
+  const LevelBand b = level_band("publication", path);
+  CHECK_THAT(b.text, Contains("none measured yet"));
+  CHECK_THAT(level_band("design", path).text, Contains("distance 1.8 %") && !Contains("none measured"));
+  CHECK(choose_level(parse_accuracy("distance=2%"), path).level == "design");
+  CHECK_THROWS_WITH(choose_level(parse_accuracy("distance=1%"), path), Contains("publication distance not measured"));
+}

@@ -24,26 +24,28 @@ void permute_vector(std::vector<T>& v, const std::vector<std::int32_t>& new_to_o
 }
 }  // namespace
 
+namespace {
+// Applies f to every per-particle array: the one list of them that sizing a set goes through.
+template <class F>
+void for_each_array(Particles& p, F f) {
+  f(p.state.x), f(p.state.v), f(p.state.omega), f(p.state.q), f(p.state.f), f(p.state.torque);
+  f(p.state.v_end), f(p.state.omega_end);
+  f(p.props.mass), f(p.props.inv_mass), f(p.props.inertia), f(p.props.inv_inertia);
+  f(p.props.bound_radius), f(p.props.shape), f(p.props.half_axes), f(p.props.blockiness), f(p.props.id);
+  for (auto& d : p.energy.dissipated) f(d);
+  f(p.energy.wall_work);
+}
+}  // namespace
+
 void Particles::reserve(std::size_t n) {
-  auto r = [n](auto& v) { v.reserve(n); };
-  r(state.x), r(state.v), r(state.omega), r(state.q), r(state.f), r(state.torque);
-  r(state.v_end), r(state.omega_end);
-  r(props.mass), r(props.inv_mass), r(props.inertia), r(props.inv_inertia);
-  r(props.bound_radius), r(props.shape), r(props.half_axes), r(props.blockiness), r(props.id);
-  for (auto& d : energy.dissipated) r(d);
-  r(energy.wall_work);
+  for_each_array(*this, [n](auto& v) { v.reserve(n); });
 }
 
 void Particles::truncate(std::size_t n) {
   if (n > size()) throw std::invalid_argument("Particles::truncate: more grains than there are");
-  auto r = [n](auto& v) { v.resize(n); };
-  r(state.x), r(state.v), r(state.omega), r(state.q), r(state.f), r(state.torque);
-  r(state.v_end), r(state.omega_end);
-  r(props.mass), r(props.inv_mass), r(props.inertia), r(props.inv_inertia);
-  r(props.bound_radius), r(props.shape), r(props.half_axes), r(props.blockiness), r(props.id);
-  for (auto& d : energy.dissipated) r(d);
-  r(energy.wall_work);
+  for_each_array(*this, [n](auto& v) { v.resize(n); });
 }
+
 
 void Particles::push_common(double mass, const Vec3& inertia, double bound_radius,
                             ShapeKind shape, const Vec3& half_axes, double blockiness,

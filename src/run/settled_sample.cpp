@@ -6,15 +6,11 @@
 #include <cmath>
 #include <random>
 
+#include "run/settling.hpp"
+
 namespace drumroll {
 
 namespace {
-
-double rms_speed(const dem::Particles& p) {
-  double s = 0;
-  for (const Vec3& v : p.state.v) s += v.squaredNorm();
-  return p.empty() ? 0.0 : std::sqrt(s / static_cast<double>(p.size()));
-}
 
 dem::Wall plane_wall(const std::string& name, const Vec3& origin, const Vec3& normal) {
   dem::Wall w;

@@ -9,16 +9,12 @@
 
 namespace drumroll {
 
-namespace {
-
 double rms_speed(const dem::Particles& p) {
   if (p.empty()) return 0;
   double s = 0;
   for (const Vec3& v : p.state.v) s += v.squaredNorm();
   return std::sqrt(s / static_cast<double>(p.size()));
 }
-
-}  // namespace
 
 void settle_bed(const Scenario& s, Scene& scene, std::ostream& log, const std::function<bool()>& interrupted) {
   if (!scene.needs_settling) return;

@@ -9,6 +9,9 @@
 
 namespace drumroll {
 
+// The grains' root-mean-square speed [m/s]: a bed has settled once it is below particles.settle_speed.
+double rms_speed(const dem::Particles& p);
+
 // Steps the scene's world until its rms grain speed is below particles.settle_speed (after at
 // least 0.05 s) or particles.settle_time, when the scene needs settling (Scene::needs_settling);
 // records SettlingInfo in the scene and writes the bed to particles.save_settled if asked.

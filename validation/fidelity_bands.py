@@ -167,7 +167,7 @@ def main(root):
     ref = {q: nanmean([r[q] for r in runs["publication"]]) for q in QUANTITIES}
     bands = {}
     lines = ["| level | seeds | " + " | ".join("%s error%s" % (q.replace("_", " "), " [%s]" % QUANTITIES[q][0] if QUANTITIES[q][0] else "")
-                                                  for q in QUANTITIES) + " | particle-steps | wall [min] |",
+                                                  for q in QUANTITIES) + " | particle-steps | wall [min] (fastest seed) |",
              "|---|---|" + "---|" * (len(QUANTITIES) + 2)]
     for lvl in LEVELS:
         if not runs[lvl]:
@@ -181,15 +181,18 @@ def main(root):
                       "expected_error": {q: {"mean": finite(nanmean(v)), "worst": finite(worst(v)),
                                              "unit": QUANTITIES[q][0] or "absolute"} for q, v in errs.items()},
                       "particle_steps": nanmean([r["particle_steps"] for r in runs[lvl]]),
-                      "wall_s": nanmean([r["wall_s"] for r in runs[lvl]])}
+                      "wall_s": nanmean([r["wall_s"] for r in runs[lvl]]),
+                      # A seed run beside other work takes longer: the fastest is the cost alone.
+                      "wall_s_fastest": min(r["wall_s"] for r in runs[lvl])}
         def cell(q):
             e = bands[lvl]["expected_error"][q]
             if e["mean"] is None:
                 return "-"
             digits = 3 if QUANTITIES[q][0] == "" else 2  # the share is a fraction
             return "%+.*f (worst %.*f)" % (digits, e["mean"], digits, e["worst"])
-        lines.append("| %s | %d | %s | %.3g | %.1f |" % (lvl, len(runs[lvl]), " | ".join(cell(q) for q in QUANTITIES),
-                                                          bands[lvl]["particle_steps"], bands[lvl]["wall_s"] / 60))
+        lines.append("| %s | %d | %s | %.3g | %.1f (%.1f) |" % (lvl, len(runs[lvl]), " | ".join(cell(q) for q in QUANTITIES),
+                                                                bands[lvl]["particle_steps"], bands[lvl]["wall_s"] / 60,
+                                                                bands[lvl]["wall_s_fastest"] / 60))
     reference = ", ".join("%s %.4g" % (q, v) for q, v in ref.items() if not math.isnan(v))
     text = ["# Fidelity levels against the publication level: %s" % scene, "",
             "Each level's seeds against the mean of the %d publication seeds (%s). Errors: mean over the "

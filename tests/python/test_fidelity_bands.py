@@ -18,7 +18,7 @@ fidelity_bands = importlib.util.module_from_spec(spec)
 spec.loader.exec_module(fidelity_bands)
 
 
-def finished_case(root, name, level, seed, distance, dissipated):
+def finished_case(root, name, level, seed, distance, dissipated, wall_s=60.0):
     """A case folder as the sweep leaves it: result.json, summary.json, run.h5 with a series whose
     dissipation power peaks at 0.35 s."""
     case = root / name
@@ -28,7 +28,7 @@ def finished_case(root, name, level, seed, distance, dissipated):
     (case / "result.json").write_text(json.dumps({"name": name, "status": "completed", "parameters": params}))
     summary = {"container": {"final_x": distance}, "stopping_distance_m": distance, "stop_time_s": 0.8,
                "energy": {"dissipated_total": dissipated, "tangential_share": 0.75},
-               "particles": 100, "steps": 1000, "settling": {"steps": 200}, "total_wall_time_s": 60.0}
+               "particles": 100, "steps": 1000, "settling": {"steps": 200}, "total_wall_time_s": wall_s}
     (case / "summary.json").write_text(json.dumps(summary))
     t = np.linspace(0, 1, 1001)
     with h5py.File(case / "run.h5", "w") as f:
@@ -85,3 +85,16 @@ def test_without_a_finished_publication_case_it_says_so(tmp_path):
     with pytest.raises(SystemExit, match="no publication case"):
         fidelity_bands.main(str(tmp_path))
     assert (tmp_path / "case_0000_series.h5").exists()  # kept all the same
+
+
+def test_the_cost_in_wall_time_is_the_mean_and_the_fastest_seed(tmp_path):
+    # A seed run beside other work takes longer: the table gives the fastest seed beside the mean.
+    finished_case(tmp_path, "case_0000", "design", 1, 0.20, 0.14, wall_s=60.0)
+    finished_case(tmp_path, "case_0001", "design", 2, 0.20, 0.14, wall_s=180.0)
+    finished_case(tmp_path, "case_0002", "publication", 1, 0.20, 0.14)
+    fidelity_bands.main(str(tmp_path))
+    design = json.loads((tmp_path / "bands.json").read_text())["levels"]["design"]
+    assert design["wall_s"] == pytest.approx(120.0)
+    assert design["wall_s_fastest"] == pytest.approx(60.0)
+    row = [l for l in (tmp_path / "bands.md").read_text().splitlines() if l.startswith("| design |")][0]
+    assert row.endswith("| 2.0 (1.0) |")

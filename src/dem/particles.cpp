@@ -22,10 +22,9 @@ void permute_vector(std::vector<T>& v, const std::vector<std::int32_t>& new_to_o
   for (std::int64_t i = 0; i < n; ++i) out[i] = v[new_to_old[i]];
   v.swap(out);
 }
-}  // namespace
 
-namespace {
-// Applies f to every per-particle array: the one list of them that sizing a set goes through.
+// Applies f to every per-particle array: the one list of them that sizing and reordering a set
+// go through.
 template <class F>
 void for_each_array(Particles& p, F f) {
   f(p.state.x), f(p.state.v), f(p.state.omega), f(p.state.q), f(p.state.f), f(p.state.torque);
@@ -45,7 +44,6 @@ void Particles::truncate(std::size_t n) {
   if (n > size()) throw std::invalid_argument("Particles::truncate: more grains than there are");
   for_each_array(*this, [n](auto& v) { v.resize(n); });
 }
-
 
 void Particles::push_common(double mass, const Vec3& inertia, double bound_radius,
                             ShapeKind shape, const Vec3& half_axes, double blockiness,
@@ -88,17 +86,8 @@ void Particles::add_superquadric(const SuperquadricSpec& s) {
               s.angular_velocity, s.orientation);
 }
 
-void Particles::permute(const std::vector<std::int32_t>& p) {
-  permute_vector(state.x, p), permute_vector(state.v, p), permute_vector(state.omega, p);
-  permute_vector(state.q, p), permute_vector(state.f, p), permute_vector(state.torque, p);
-  permute_vector(state.v_end, p), permute_vector(state.omega_end, p);
-  permute_vector(props.mass, p), permute_vector(props.inv_mass, p);
-  permute_vector(props.inertia, p), permute_vector(props.inv_inertia, p);
-  permute_vector(props.bound_radius, p), permute_vector(props.shape, p);
-  permute_vector(props.half_axes, p), permute_vector(props.blockiness, p);
-  permute_vector(props.id, p);
-  for (auto& d : energy.dissipated) permute_vector(d, p);
-  permute_vector(energy.wall_work, p);
+void Particles::permute(const std::vector<std::int32_t>& new_to_old) {
+  for_each_array(*this, [&](auto& v) { permute_vector(v, new_to_old); });
 }
 
 void Particles::append(const Particles& o) {

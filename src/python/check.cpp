@@ -35,7 +35,7 @@ void bind_check(py::module_& m) {
       .def_readonly("particle_steps_per_second", &CheckForecast::particle_steps_per_second, "[1/s]")
       .def_readonly("packed_steps_per_second", &CheckForecast::packed_steps_per_second,
                     "the rate once the bed has settled: the burst's, with what contacts add (a sample of its "
-                    "grains settled in a box, tiled to the scene's count and timed held in place, against the "
+                    "grains settled in a box, tiled to the scene's count and timed held and spinning in place, against the "
                     "grains held apart); 0 for a bed that needs no settling [1/s]")
       .def_readonly("fall_time", &CheckForecast::fall_time,
                     "the loose bed's highest grain falling to its lowest one's height: counted at the burst's "

@@ -33,7 +33,7 @@ void print_check_report(std::ostream& out, const CheckReport& r) {
     if (f->packed_steps_per_second > 0)
       out << ", " << f->packed_steps_per_second << " steps/s once settled (" << f->sample_grains
           << " of its grains settled in a box for " << f->sample_settle_time << " s in " << duration_text(f->sample_seconds)
-          << ": " << f->pairs_per_grain << " touching pairs a grain, tiled and timed spinning in place; the loose bed lands in "
+          << ": " << f->pairs_per_grain << " pairs a grain within bounding reach, tiled and timed spinning in place; the loose bed lands in "
           << f->fall_time << " s)";
     out << " -> about " << duration_text(f->run_seconds);
     if (f->run_seconds >= 60) out << " (" << f->run_seconds << " s)";

@@ -21,7 +21,7 @@ struct CheckForecast {
   double particle_steps_per_second = 0;
   // A generated bed only (0 otherwise): the burst's rate with what contacts add to a step once the
   // bed has settled (src/run/settled_sample.hpp: a sample of its grains settled in a box, tiled to
-  // the scene's count and timed held in place, against the grains held apart); the time loop's
+  // the scene's count and timed held and spinning in place, against the grains held apart); the time loop's
   // rate. Settling (or a time loop that pours the bed) is counted at the burst's rate for the
   // fall and at this rate after.
   double packed_steps_per_second = 0;

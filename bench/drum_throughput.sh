@@ -9,6 +9,10 @@
 # hit differently, so the 2-core comparison goes in ROUNDS rounds (default 3), each running
 # drumroll (analytic, mesh) and both LIGGGHTS builds with 2 ranks back to back; the ratios are
 # per round, and their median is the result. Serial runs go once. About 20 minutes with ROUNDS=3.
+# LIGGGHTS's spheres (atom_style sphere) keep no orientation, so drumroll's runs leave theirs
+# unturned too (output.sphere_orientation = false; the dynamics are bit-identical either way);
+# each round also times the analytic drum with the orientations turned, which is drumroll's
+# default, and prints what turning them costs.
 #   bash bench/drum_throughput.sh            # everything
 #   ROUNDS=1 bash bench/drum_throughput.sh
 #   SKIP_LIGGGHTS=1 bash bench/drum_throughput.sh
@@ -37,7 +41,7 @@ drum() {  # variant threads tag
   if [ $1 = analytic ]; then wall="wall=[{type=\"cylinder\", name=\"drum\", axis=[0,0,1], radius=0.0375, length=0.2, $rotating}]"
   else wall="wall=[{type=\"mesh\", name=\"drum\", file=\"$out/cyl.stl\", $rotating}]"; fi
   ./build/drumroll run scenarios/bench_drum.toml --quiet --threads $2 --out $out/drum_$3 \
-    --set particles.from="\"$out/drum_settled.h5\"" --set "$wall"
+    --set particles.from="\"$out/drum_settled.h5\"" --set "$wall" --set output.sphere_orientation=${4:-false}
   pss $out/drum_$3
 }
 # The peer: LIGGGHTS-PUBLIC built from source with drumroll's compiler and flags
@@ -69,16 +73,22 @@ printf "%-40s %16s\n" "drumroll analytic cylinder, 1 thread" "$a1" "drumroll tri
 [ -z "${SKIP_LIGGGHTS:-}" ] && printf "%-40s %16s\n" "LIGGGHTS from source, mesh, serial" "$ls" "LIGGGHTS Debian, mesh, serial" "$ld" && \
   /usr/bin/python3 -c "print('ratio drumroll / LIGGGHTS from source, serial: mesh %.2f, analytic %.2f (Debian: %.2f, %.2f)' % ($m1 / $ls, $a1 / $ls, $m1 / $ld, $a1 / $ld))"
 ratios=()
-printf "\n%-6s %16s %16s %16s %16s %10s %10s %10s\n" "round" "analytic 2 thr" "mesh 2 thr" "source -np 2" "Debian -np 2" "analytic" "mesh" "Debian"
+printf "\n%-6s %16s %16s %16s %16s %16s %10s %10s %10s %10s\n" "round" "analytic 2 thr" "mesh 2 thr" "turned 2 thr" "source -np 2" "Debian -np 2" "analytic" "mesh" "Debian" "turned"
+turn_costs=()
 for r in $(seq 1 $rounds); do
-  a2=$(drum analytic 2 analytic_2_$r); m2=$(drum mesh 2 mesh_2_$r)
+  a2=$(drum analytic 2 analytic_2_$r); m2=$(drum mesh 2 mesh_2_$r); q2=$(drum analytic 2 turned_2_$r true)
+  rq=$(/usr/bin/python3 -c "print('%.3f' % ($q2 / $a2))"); turn_costs+=("$rq")
   if [ -z "${SKIP_LIGGGHTS:-}" ]; then
     l2=$(liggghts_run $lmp_source mpi2 source_mpi2_$r); d2=$(liggghts_run liggghts mpi2 debian_mpi2_$r)
     read -r ra rm rd < <(/usr/bin/python3 -c "print('%.2f %.2f %.2f' % ($a2 / $l2, $m2 / $l2, $a2 / $d2))")
     ratios+=("$ra $rm $rd")
   else l2=-; d2=-; ra=-; rm=-; rd=-; fi
-  printf "%-6s %16s %16s %16s %16s %10s %10s %10s\n" $r $a2 $m2 $l2 $d2 $ra $rm $rd
+  printf "%-6s %16s %16s %16s %16s %16s %10s %10s %10s %10s\n" $r $a2 $m2 $q2 $l2 $d2 $ra $rm $rd $rq
 done
+printf "%s\n" "${turn_costs[@]}" | /usr/bin/python3 -c "
+import sys, statistics
+v = [float(l) for l in sys.stdin if l.strip()]
+print('analytic drum with the orientations turned against without, median of %d rounds: %.3f (%.3f-%.3f)' % (len(v), statistics.median(v), min(v), max(v)))"
 if [ ${#ratios[@]} -gt 0 ]; then
   printf "%s\n" "${ratios[@]}" | /usr/bin/python3 -c "
 import sys, statistics

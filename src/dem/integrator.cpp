@@ -177,12 +177,12 @@ void turn_spheres(ParticleState& st, std::size_t first, double h) {
     for (int k = 0; k < 4; ++k) store(k, renormalisation(e[k]));
 }
 
-// Opening kick, drift and turn of four whole spheres from `first`; returns the largest squared
-// speed.
+// Opening kick, drift and (if turn) turn of four whole spheres from `first`; returns the largest
+// squared speed.
 double kick_drift_sphere_block(ParticleState& s, const ParticleProperties& pr, std::size_t first, double h,
-                               double dt) {
+                               double dt, bool turn) {
   const double vmax2 = kick_drift_spheres(s, SphereBlock(pr, first, h), first, dt);
-  turn_spheres(s, first, h);
+  if (turn) turn_spheres(s, first, h);
   return vmax2;
 }
 
@@ -197,7 +197,8 @@ bool sphere_blocks(const Particles& p, std::size_t b0, std::size_t b1) {
 // grains: spheres one by one, the blocks with full tensors turned side by side. Kept out of line
 // so that the sphere blocks' loop does not set up its two AnisotropicBlocks (1 kB of stores) at
 // every pair. Returns the largest squared speed.
-[[gnu::noinline]] double kick_drift_mixed(Particles& p, std::size_t b0, std::size_t b1, double h, double dt) {
+[[gnu::noinline]] double kick_drift_mixed(Particles& p, std::size_t b0, std::size_t b1, double h, double dt,
+                                          bool turn) {
   ParticleState& s = p.state;
   const ParticleProperties& pr = p.props;
   AnisotropicBlock turning[2];
@@ -207,7 +208,7 @@ bool sphere_blocks(const Particles& p, std::size_t b0, std::size_t b1) {
     const std::size_t first = 4 * block, end = std::min(first + 4, p.size());
     const int members = anisotropic_members(p, block);
     if (members == 0 && end == first + 4) {
-      vmax2 = std::max(vmax2, kick_drift_sphere_block(s, pr, first, h, dt));
+      vmax2 = std::max(vmax2, kick_drift_sphere_block(s, pr, first, h, dt, turn));
       continue;
     }
     for (std::size_t i = first; i < end; ++i) {
@@ -217,7 +218,7 @@ bool sphere_blocks(const Particles& p, std::size_t b0, std::size_t b1) {
       vmax2 = std::max(vmax2, s.v[i].squaredNorm());
       if (!isotropic(pr, i)) continue;
       s.omega[i] += h * pr.inv_inertia[i].x() * s.torque[i];
-      turn_sphere(s.q[i].coeffs().data(), s.omega[i].data(), h);
+      if (turn) turn_sphere(s.q[i].coeffs().data(), s.omega[i].data(), h);
       s.omega_end[i] = s.omega[i] + h * pr.inv_inertia[i].x() * s.torque[i];
     }
     if (members != 0) turning[count++] = AnisotropicBlock(p, block, members);
@@ -240,7 +241,7 @@ void free_rotation(Quat& q, Vec3& L, const Vec3& inertia, double dt) {
   L = lane_of(Ll, 0);
 }
 
-double kick_drift(Particles& p, double dt) {
+double kick_drift(Particles& p, double dt, bool orient_spheres) {
   ParticleState& s = p.state;
   const ParticleProperties& pr = p.props;
   const std::size_t blocks = blocks_of_four(p.size());
@@ -252,11 +253,11 @@ double kick_drift(Particles& p, double dt) {
   for (std::size_t pair = 0; pair < pairs; ++pair) {
     const std::size_t b0 = 2 * pair, b1 = std::min(blocks, b0 + 2);
     if (!sphere_blocks(p, b0, b1)) {
-      vmax2 = std::max(vmax2, kick_drift_mixed(p, b0, b1, h, dt));
+      vmax2 = std::max(vmax2, kick_drift_mixed(p, b0, b1, h, dt, orient_spheres));
       continue;
     }
     for (std::size_t block = b0; block < b1; ++block)
-      vmax2 = std::max(vmax2, kick_drift_sphere_block(s, pr, 4 * block, h, dt));
+      vmax2 = std::max(vmax2, kick_drift_sphere_block(s, pr, 4 * block, h, dt, orient_spheres));
   }
   return std::sqrt(vmax2);
 }

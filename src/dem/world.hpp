@@ -38,6 +38,9 @@ struct WorldSettings {
   Vec3 gravity = Vec3(0, -9.81, 0);   // [m/s^2]
   double skin = 0.0;                  // neighbour-list skin [m]
   CarryLimits carry;                  // touching super-quadric pairs between exact solves
+  // A sphere's orientation never feeds back into its dynamics: false leaves it as it starts and
+  // spares the integrator a pass over the orientations (bench/README.md).
+  bool turn_spheres = true;
 };
 
 class World;

@@ -416,6 +416,7 @@ Scenario parse_scenario(const std::string& text, const std::string& file,
     s.output.snapshot_every = t.number("snapshot_every", dim::kTime, 0.0, Bounds::non_negative());
     s.output.progress_every = t.number("progress_every", dim::kTime, 2.0, Bounds::positive());
     s.output.checkpoint_every = t.number("checkpoint_every", dim::kTime, 0.0, Bounds::non_negative());
+    s.output.sphere_orientation = t.boolean("sphere_orientation", true);
     t.finish();
   }
   read_rigid(root, s, file);

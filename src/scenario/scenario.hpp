@@ -85,6 +85,7 @@ struct OutputDef {
   double snapshot_every = 0;   // [s]; 0 = only the final state
   double progress_every = 2;   // wall-clock seconds between progress lines
   double checkpoint_every = 0; // [s] simulated; 0 = only on SIGINT/SIGTERM
+  bool sphere_orientation = true;  // integrate the spheres' orientations (written, never used by the dynamics)
 };
 
 // ---- The rolling container (src/rigid, src/coupling) ----

@@ -48,6 +48,7 @@ TEST_CASE("wrong types and wrong units are refused", "[scenario]") {
   expect_error("[simulation]\ndt = \"5 mm\"\n" + kSphere, {"simulation.dt", "5 mm", "wrong unit", "time"});
   expect_error(kBase + kSphere + "[contact]\nk_n = \"600 N\"\n", {"contact.k_n", "wrong unit", "stiffness"});
   expect_error(kBase + kSphere + "[contact]\nfriction = [1, 2]\n", {"contact.friction", "expected a number"});
+  expect_error(kBase + kSphere + "[output]\nsphere_orientation = 1\n", {"output.sphere_orientation", "1", "expected true or false"});
 }
 
 TEST_CASE("quantities with units are converted to SI", "[scenario]") {

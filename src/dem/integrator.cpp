@@ -241,7 +241,7 @@ void free_rotation(Quat& q, Vec3& L, const Vec3& inertia, double dt) {
   L = lane_of(Ll, 0);
 }
 
-double kick_drift(Particles& p, double dt, bool orient_spheres) {
+double kick_drift(Particles& p, double dt, bool sphere_orientation) {
   ParticleState& s = p.state;
   const ParticleProperties& pr = p.props;
   const std::size_t blocks = blocks_of_four(p.size());
@@ -253,11 +253,11 @@ double kick_drift(Particles& p, double dt, bool orient_spheres) {
   for (std::size_t pair = 0; pair < pairs; ++pair) {
     const std::size_t b0 = 2 * pair, b1 = std::min(blocks, b0 + 2);
     if (!sphere_blocks(p, b0, b1)) {
-      vmax2 = std::max(vmax2, kick_drift_mixed(p, b0, b1, h, dt, orient_spheres));
+      vmax2 = std::max(vmax2, kick_drift_mixed(p, b0, b1, h, dt, sphere_orientation));
       continue;
     }
     for (std::size_t block = b0; block < b1; ++block)
-      vmax2 = std::max(vmax2, kick_drift_sphere_block(s, pr, 4 * block, h, dt, orient_spheres));
+      vmax2 = std::max(vmax2, kick_drift_sphere_block(s, pr, 4 * block, h, dt, sphere_orientation));
   }
   return std::sqrt(vmax2);
 }

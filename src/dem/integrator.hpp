@@ -15,9 +15,9 @@
 namespace drumroll::dem {
 
 // v += dt/2 f/m, x += dt v; angular half kick and the free rotation over dt (for spheres only
-// if orient_spheres: their orientation is output only). Returns the largest grain speed over the
+// if sphere_orientation: theirs is output only). Returns the largest grain speed over the
 // drift, for the neighbour-list staleness bound.
-double kick_drift(Particles& p, double dt, bool orient_spheres = true);
+double kick_drift(Particles& p, double dt, bool sphere_orientation);
 // v += dt/2 f/m; angular half kick.
 void kick(Particles& p, double dt);
 

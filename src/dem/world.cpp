@@ -77,7 +77,7 @@ void World::step() {
   double max_speed = 0;
   {
     ScopedTimer t(profile_.integrate);
-    max_speed = kick_drift(particles_, dt, settings_.turn_spheres);  // v(n+1/2), x(n+1), q(n+1)
+    max_speed = kick_drift(particles_, dt, settings_.sphere_orientation);  // v(n+1/2), x(n+1), q(n+1)
   }
   {
     ScopedTimer t(profile_.walls_move);

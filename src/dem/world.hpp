@@ -40,7 +40,7 @@ struct WorldSettings {
   CarryLimits carry;                  // touching super-quadric pairs between exact solves
   // A sphere's orientation never feeds back into its dynamics: false leaves it as it starts and
   // spares the integrator a pass over the orientations (bench/README.md).
-  bool turn_spheres = true;
+  bool sphere_orientation = true;
 };
 
 class World;

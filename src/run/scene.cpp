@@ -189,7 +189,7 @@ Scene assemble_scene(const Scenario& s, const std::optional<dem::WallPose>& cont
   ws.gravity = s.simulation.gravity;
   ws.skin = s.simulation.skin;
   ws.carry = {static_cast<int>(s.simulation.contact_carry_steps), s.simulation.contact_carry_motion};
-  ws.turn_spheres = s.output.sphere_orientation;
+  ws.sphere_orientation = s.output.sphere_orientation;
   scene.world = std::make_unique<dem::World>(std::move(particles), std::move(walls), s.particle_law, s.wall_law, ws);
   dem::World& world = *scene.world;
   if (s.container.present) world.set_reference_height(0.0);  // potential energy from the floor

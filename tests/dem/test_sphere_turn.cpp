@@ -70,7 +70,7 @@ TEST_CASE("spheres not turned keep their orientation and the very same dynamics"
     law.k_n = 600, law.friction = 0.7;
     WorldSettings ws;
     ws.dt = 2e-6;
-    ws.turn_spheres = turn;
+    ws.sphere_orientation = turn;
     World w(std::move(p), {}, law, law, ws);
     w.initialize();
     for (int k = 0; k < 3000; ++k) w.step();

@@ -96,6 +96,28 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
 #pragma omp parallel for schedule(static)
   for (int t = 0; t < nt; ++t)
     std::copy(local[t].begin(), local[t].end(), partner.begin() + start[block_begin[t]]);
+  index_owners();
+}
+
+void NeighborList::index_owners() {
+  const std::int32_t n = static_cast<std::int32_t>(start.size()) - 1;
+  owner.resize(partner.size());
+#pragma omp parallel for schedule(static)
+  for (std::int32_t i = 0; i < n; ++i) std::fill(owner.begin() + start[i], owner.begin() + start[i + 1], i);
+}
+
+void NeighborList::restore(std::vector<std::int32_t> start_in, std::vector<std::int32_t> partner_in,
+                           std::vector<std::int32_t> slab_start_in, std::vector<Vec3> x_at_build) {
+  const std::size_t n = x_at_build.size();
+  bool csr = start_in.size() == n + 1 && start_in.front() == 0 &&
+             static_cast<std::size_t>(start_in.back()) == partner_in.size();
+  for (std::size_t i = 0; csr && i < n; ++i) csr = start_in[i] <= start_in[i + 1];
+  for (std::size_t k = 0; csr && k < partner_in.size(); ++k)
+    csr = partner_in[k] >= 0 && static_cast<std::size_t>(partner_in[k]) < n;
+  if (!csr) throw std::invalid_argument("the pair list does not index its grains");
+  start = std::move(start_in), partner = std::move(partner_in), slab_start = std::move(slab_start_in);
+  x_at_build_ = std::move(x_at_build);
+  index_owners();
 }
 
 namespace {

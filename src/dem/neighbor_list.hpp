@@ -33,14 +33,22 @@ class NeighborList {
 
   std::vector<std::int32_t> start;       // N + 1
   std::vector<std::int32_t> partner;     // j > i for each entry
+  // i for each entry: a pass over a range of entries reads it instead of walking start, whose
+  // few entries a grain would end in a mispredicted loop exit every grain.
+  std::vector<std::int32_t> owner;
   std::vector<std::int32_t> slab_start;  // particles of slab s: [slab_start[s], slab_start[s+1])
 
   const CellGrid& grid() const { return grid_; }
   // Checkpoints: the positions the list was built at, which closing_bound() measures from.
   const std::vector<Vec3>& positions_at_build() const { return x_at_build_; }
-  void restore_positions_at_build(std::vector<Vec3> x) { x_at_build_ = std::move(x); }
+  // A list read back from a checkpoint; throws std::invalid_argument unless start is a CSR index
+  // of partner over x.size() grains.
+  void restore(std::vector<std::int32_t> start, std::vector<std::int32_t> partner, std::vector<std::int32_t> slab_start,
+               std::vector<Vec3> x_at_build);
 
  private:
+  void index_owners();
+
   CellGrid grid_;
   std::vector<Vec3> x_at_build_;
   std::vector<std::vector<std::int32_t>> thread_partners_;  // each thread's finds, kept between builds

@@ -35,18 +35,18 @@ void load_lane(PairLanes& p, int l, const ParticleState& s, const ParticleProper
 void ContactPass::sphere_pairs(std::int64_t first, std::int64_t end) {
   // Each thread keeps its list between steps: no allocation once it has grown.
   static thread_local std::vector<PairRef> live;
-  live.resize(std::max<std::size_t>(live.size(), static_cast<std::size_t>(w_.nlist_.start[end] - w_.nlist_.start[first])));
+  const NeighborList& list = w_.nlist_;
+  const std::int32_t k0 = list.start[first], k1 = list.start[end];
+  live.resize(std::max<std::size_t>(live.size(), static_cast<std::size_t>(k1 - k0)));
   std::size_t count = 0;
-  for (std::int64_t i = first; i < end; ++i) {
-    const Vec3 xi = s_.x[i];
-    const double ri = pr_.bound_radius[i];
-    for (std::int32_t k = w_.nlist_.start[i]; k < w_.nlist_.start[i + 1]; ++k) {
-      const std::int32_t j = w_.nlist_.partner[k];
-      const double reach = ri + pr_.bound_radius[j];
-      const bool keep = ((xi - s_.x[j]).squaredNorm() < reach * reach) | (w_.pair_active_[k] == PairActivity::Active);
-      live[count] = {static_cast<std::int32_t>(i), k};
-      count += keep;
-    }
+  // One loop over the range's entries, not one per grain: a grain's few partners would end in a
+  // mispredicted exit at every grain.
+  for (std::int32_t k = k0; k < k1; ++k) {
+    const std::int32_t i = list.owner[k], j = list.partner[k];
+    const double reach = pr_.bound_radius[i] + pr_.bound_radius[j];
+    const bool keep = ((s_.x[i] - s_.x[j]).squaredNorm() < reach * reach) | (w_.pair_active_[k] == PairActivity::Active);
+    live[count] = {i, k};
+    count += keep;
   }
   // Then the live pairs' forces, kPairLanes at a time, added to the grains in list order.
   static thread_local PairLanes lanes;

@@ -1,6 +1,7 @@
 // The DEM world's part of a checkpoint: grains (every per-particle array, in the solver's
 // current order), the per-contact history of both candidate lists, the walls' poses and loads,
 // and the clock and ledger scalars.
+#include <stdexcept>
 #include <string>
 
 #include "dem/world.hpp"
@@ -155,11 +156,12 @@ void World::restore_state(const restart::StateArchive& a) {
   const std::size_t n = p.size();
   particles_ = std::move(p);
 
-  nlist_.start = a.int_array_as<std::int32_t>(kC + "pair_start");
-  nlist_.partner = a.int_array_as<std::int32_t>(kC + "pair_partner");
-  nlist_.slab_start = a.int_array_as<std::int32_t>(kC + "pair_slab_start");
-  nlist_.restore_positions_at_build(a.vec3_array(kC + "pair_x_at_build", n));
-  if (nlist_.start.size() != n + 1) throw restart::CheckpointError("checkpoint pair list does not match the grains");
+  try {
+    nlist_.restore(a.int_array_as<std::int32_t>(kC + "pair_start"), a.int_array_as<std::int32_t>(kC + "pair_partner"),
+                   a.int_array_as<std::int32_t>(kC + "pair_slab_start"), a.vec3_array(kC + "pair_x_at_build", n));
+  } catch (const std::invalid_argument&) {
+    throw restart::CheckpointError("checkpoint pair list does not match the grains");
+  }
   pair_history_ = history_from(a.real_array(kC + "pair_history"), nlist_.partner.size(), kC + "pair_history");
   mark_active_pairs();
   // An older checkpoint's slack is in other units: it is dropped (each pair is solved again once).

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 #include <set>
+#include <stdexcept>
 
 #include "dem/best_fit_rotation.hpp"
 #include "dem/neighbor_list.hpp"
@@ -23,17 +24,19 @@ void check_against_brute_force(const std::vector<Vec3>& x, const std::vector<dou
   NeighborList nl;
   nl.build(x, r, skin);
   std::set<std::pair<int, int>> listed, brute;
-  bool ascending = true;
+  bool ascending = true, owned = nl.owner.size() == nl.partner.size();
   for (int i = 0; i < n; ++i)
     for (int k = nl.start[i]; k < nl.start[i + 1]; ++k) {
       listed.insert({i, nl.partner[k]});
       ascending = ascending && (k == nl.start[i] || nl.partner[k - 1] < nl.partner[k]);
+      owned = owned && nl.owner[k] == i;
     }
   for (int i = 0; i < n; ++i)
     for (int j = i + 1; j < n; ++j)
       if ((x[i] - x[j]).norm() < r[i] + r[j] + skin) brute.insert({i, j});
   CHECK(listed == brute);
   CHECK(ascending);
+  CHECK(owned);  // each entry names the grain whose partner it is
   // Every pair's partner lies in its owner's slab or the next (what the parallel pair loop needs).
   std::vector<int> slab_of(n);
   for (std::size_t s = 0; s + 1 < nl.slab_start.size(); ++s)
@@ -86,6 +89,32 @@ TEST_CASE("the neighbour list finds exactly the pairs brute force finds", "[dem]
   std::vector<double> rs;
   for (std::int32_t i : order) xs.push_back(x[i]), rs.push_back(r[i]);
   check_against_brute_force(xs, rs, skin);
+}
+
+TEST_CASE("a list read back indexes its owners as built, and a broken index is refused", "[dem]") {
+  Random rng(7);
+  std::vector<Vec3> x;
+  for (int i = 0; i < 400; ++i) x.emplace_back(rng.uniform(0, 0.01), rng.uniform(0, 0.01), rng.uniform(0, 0.01));
+  CellGrid g;
+  g.build(x, 2 * 0.6e-3 + 0.2e-3, 4096);  // the grid the list builds, so that its slabs follow the order
+  std::vector<Vec3> xs;
+  for (std::int32_t i : g.sorted()) xs.push_back(x[i]);
+  const std::vector<double> r(xs.size(), 0.6e-3);
+  NeighborList built;
+  built.build(xs, r, 0.2e-3);
+  REQUIRE(built.entries() > 100);
+  NeighborList read;
+  read.restore(built.start, built.partner, built.slab_start, xs);
+  CHECK(read.owner == built.owner);
+  auto short_start = built.start;
+  short_start.back() -= 1;  // one entry fewer than the partners
+  CHECK_THROWS_AS(read.restore(short_start, built.partner, built.slab_start, xs), std::invalid_argument);
+  auto far_partner = built.partner;
+  far_partner[3] = static_cast<std::int32_t>(xs.size());  // a grain that does not exist
+  CHECK_THROWS_AS(read.restore(built.start, far_partner, built.slab_start, xs), std::invalid_argument);
+  auto falling = built.start;
+  std::swap(falling[10], falling[200]);
+  CHECK_THROWS_AS(read.restore(falling, built.partner, built.slab_start, xs), std::invalid_argument);
 }
 
 TEST_CASE("no touching pair is ever missing from the list during a run", "[dem]") {

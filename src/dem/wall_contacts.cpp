@@ -58,12 +58,15 @@ void World::build_wall_candidates(const std::vector<std::int32_t>& old_of_new) {
   const std::size_t n = particles_.size();
   const auto& x = particles_.state.x;
   const auto& r = particles_.props.bound_radius;
-  const WallContactList old = std::move(wall_list_);
-  wall_list_ = WallContactList{};
+  // The list before this rebuild moves to previous_wall_list_, whose arrays are refilled in
+  // place: no allocation (and no zero-filled pages) unless the list grows.
+  std::swap(wall_list_, previous_wall_list_);
+  const WallContactList& old = previous_wall_list_;
   wall_list_.start.assign(n + 1, 0);
-  wall_list_.key_at_build.assign(walls_.size(), std::vector<Vec3>(n));
+  wall_list_.key_at_build.resize(walls_.size());
+  for (auto& key : wall_list_.key_at_build) key.resize(n);  // every entry written below
 
-  std::vector<std::vector<WallCandidate>> local;
+  std::vector<std::vector<WallCandidate>>& local = wall_finds_;
   std::vector<std::size_t> block;
 #pragma omp parallel
   {
@@ -71,6 +74,7 @@ void World::build_wall_candidates(const std::vector<std::int32_t>& old_of_new) {
 #pragma omp single
     {
       local.resize(nt);
+      for (auto& l : local) l.clear();
       block.resize(nt + 1);
       for (int k = 0; k <= nt; ++k) block[k] = n * k / nt;
     }

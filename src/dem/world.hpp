@@ -146,6 +146,8 @@ class World {
   NeighborList previous_nlist_;
   std::vector<ContactHistory> previous_history_;
   std::vector<SuperquadricWarmStart> previous_warm_;
+  WallContactList previous_wall_list_;
+  std::vector<std::vector<WallCandidate>> wall_finds_;  // each thread's wall candidates at a rebuild
   // Per grain when there are super-quadrics, refreshed at the start of each contact pass (the
   // wall contacts use them too): the grain prepared for contact tests (rotation matrix,
   // reciprocals; each grain is in about a dozen pairs).

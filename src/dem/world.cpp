@@ -117,14 +117,15 @@ void World::advance_walls() {
 }
 
 bool World::contacts_stale(double max_speed) {
-  // Between exact checks, no pair can have closed its gap by more than 4 v_max dt per step (both
-  // grains and the drift centre move), and no grain its gap to a wall by more than
-  // (v_max + wall surface speed) dt.
+  // Between exact checks, no pair can have closed its gap by more than 2 v_max dt per step (each
+  // grain drifts dt |v(n+1/2)| <= dt v_max), and no grain its gap to a wall by more than
+  // (v_max + wall surface speed) dt. The exact check bounds the closing since the build; these
+  // bound what came after it.
   const double dt = settings_.dt;
   double wall_speed = 0;
   const double reach = 1e3;  // grains within a kilometre of a wall origin: a safe bound
   for (const Wall& w : walls_) wall_speed = std::max(wall_speed, w.surface_speed_bound(reach));
-  pair_growth_ += 4.0 * max_speed * dt;
+  pair_growth_ += 2.0 * max_speed * dt;
   wall_growth_ += (max_speed + wall_speed) * dt;
   if (pair_growth_ < pair_margin_ && wall_growth_ < wall_margin_) return false;
   double pair_metric = 0, wall_metric = 0;

@@ -6,6 +6,7 @@
 // moves from one triangle to its neighbour keeps its tangential spring: the history of an entry
 // that stopped touching passes to the nearest new contact of the same grain.
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "dem/contact_lists.hpp"
@@ -27,16 +28,22 @@ struct MeshHit {
 void select_mesh_contacts(const TriangleMesh& mesh, const WallCandidate* cand, MeshHit* hits,
                           int count, const ContactHistory* history);
 
-// `touches(a, b, c, g, where)` tests the grain against one triangle in the wall frame; `r` is the
-// grain's bounding radius (the reach for handing springs over).
+// `touches(a, b, c, g, where)` tests the grain against one triangle in the wall frame; `centre`
+// is the grain's centre in that frame and `r` its bounding radius (also the reach for handing
+// springs over).
 template <class Touches, class Apply, class Release>
-void mesh_contacts(const Wall& w, double r, const WallCandidate* cand, ContactHistory* history, int count,
-                   Touches&& touches, Apply&& apply, Release&& release) {
+void mesh_contacts(const Wall& w, const Vec3& centre, double r, const WallCandidate* cand, ContactHistory* history,
+                   int count, Touches&& touches, Apply&& apply, Release&& release) {
   const TriangleMesh& mesh = *w.mesh;
   thread_local std::vector<MeshHit> hits;
   hits.assign(count, MeshHit{});
   for (int q = 0; q < count; ++q) {
     const std::int32_t t = cand[q].feature;
+    // A triangle whose plane is beyond the bounding sphere cannot touch; with no history to hand
+    // over, its closest point is not needed either. (The margin covers the rounding of the two
+    // distances: the closest point is never nearer than the plane.)
+    const bool clear = history[q].xi.squaredNorm() == 0.0 && history[q].overlap == 0.0;
+    if (clear && std::abs(mesh.tri_normals[t].dot(centre - mesh.vertex(t, 0))) > r * (1.0 + 1e-9)) continue;
     ClosestPoint cp;
     MeshHit& h = hits[q];
     h.touching = touches(mesh.vertex(t, 0), mesh.vertex(t, 1), mesh.vertex(t, 2), h.g, cp);

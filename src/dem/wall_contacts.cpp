@@ -163,7 +163,7 @@ void World::wall_contacts_of(std::size_t i, double dt_history, Vec3& f, Vec3& to
       auto on_contact = [&](const ContactGeometry& g, ContactHistory& h) { apply(w, widx, g, h); };
       if (!sq) {
         const Vec3 xl = w.to_local(x);
-        mesh_contacts(w, r, &wall_list_.candidate[k], &wall_list_.history[k], k_end - k,
+        mesh_contacts(w, xl, r, &wall_list_.candidate[k], &wall_list_.history[k], k_end - k,
                       [&](const Vec3& a, const Vec3& b, const Vec3& c, ContactGeometry& g, ClosestPoint& cp) {
                         return sphere_triangle(xl, r, a, b, c, g, cp);
                       }, on_contact, release);
@@ -171,7 +171,7 @@ void World::wall_contacts_of(std::size_t i, double dt_history, Vec3& f, Vec3& to
         SqBody local = body;  // the grain in the mesh's frame
         local.centre = w.to_local(x);
         local.rotation = w.pose.orientation.conjugate().toRotationMatrix() * body.rotation;
-        mesh_contacts(w, r, &wall_list_.candidate[k], &wall_list_.history[k], k_end - k,
+        mesh_contacts(w, local.centre, r, &wall_list_.candidate[k], &wall_list_.history[k], k_end - k,
                       [&](const Vec3& a, const Vec3& b, const Vec3& c, ContactGeometry& g, ClosestPoint& cp) {
                         return sq_touching(superquadric_triangle(local, a, b, c, g, cp));
                       }, on_contact, release);

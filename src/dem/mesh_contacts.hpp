@@ -1,6 +1,7 @@
 #pragma once
-// Contacts of one grain with one triangle-mesh wall. Every candidate triangle reports its closest
-// point and whether it lies on the face, an edge or a vertex. A contact on a shared edge or
+// Contacts of one grain with one triangle-mesh wall. Every candidate triangle whose plane the
+// grain's bounding sphere reaches reports its closest point and whether it lies on the face, an
+// edge or a vertex. A contact on a shared edge or
 // vertex is seen by several triangles but counted once, and not at all when a face contact of an
 // adjacent triangle already covers it (cf. Su, Gu & Xu, Powder Technol. 208, 2011). A contact that
 // moves from one triangle to its neighbour keeps its tangential spring: the history of an entry

@@ -43,7 +43,7 @@ void mesh_contacts(const Wall& w, const Vec3& centre, double r, const WallCandid
     // A triangle whose plane is beyond the bounding sphere cannot touch; with no history to hand
     // over, its closest point is not needed either. (The margin covers the rounding of the two
     // distances: the closest point is never nearer than the plane.)
-    const bool clear = history[q].xi.squaredNorm() == 0.0 && history[q].overlap == 0.0;
+    const bool clear = activity_of(history[q]) == PairActivity::Apart;
     if (clear && std::abs(mesh.tri_normals[t].dot(centre - mesh.vertex(t, 0))) > r * (1.0 + 1e-9)) continue;
     ClosestPoint cp;
     MeshHit& h = hits[q];

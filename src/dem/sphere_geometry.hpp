@@ -40,7 +40,12 @@ inline bool sphere_cylinder_side(const Vec3& x, double r, const Vec3& origin, co
   const double z = p.dot(axis);
   if (std::abs(z) > half_length) return false;
   const Vec3 radial = p - z * axis;
-  const double rho = radial.norm();
+  const double rho2 = radial.squaredNorm();
+  // Clear of the side by more than round-off: no square root (most candidates are clear, and the
+  // branch below would wait on it).
+  const double clear = radius - r;
+  if (clear > 0 && rho2 < (1 - 1e-12) * clear * clear) return false;
+  const double rho = std::sqrt(rho2);
   // The wall is the inside of a shell of no thickness: a grain whose centre is outside it (one
   // that left an open tube past its rim) does not touch it.
   if (rho + r <= radius || rho == 0.0 || rho >= radius) return false;

@@ -121,10 +121,11 @@ void World::wall_contacts_of(std::size_t i, double dt_history, Vec3& f, Vec3& to
   const std::int32_t end = wall_list_.start[i + 1];
 
   // With super-quadrics the contact pass has copied the grain's motion into two cache lines
-  // (motion_), read here instead of five arrays.
-  const GrainMotion motion = motion_.empty() ? motion_from_arrays(i) : motion_[i];
-  const Vec3& x = motion.x;
+  // (motion_), read there instead of five arrays. Most candidates do not touch: only a contact
+  // reads the grain's velocities.
+  const Vec3 x = motion_.empty() ? s.x[i] : motion_[i].x;
   auto apply = [&](const Wall& w, std::size_t widx, const ContactGeometry& g, ContactHistory& h) {
+    const GrainMotion motion = motion_.empty() ? motion_from_arrays(i) : motion_[i];
     const Vec3 arm = g.point - x;
     const Vec3 vwall = w.velocity_at(g.point);
     const Vec3 vrel_half = motion.v + motion.omega.cross(arm) - vwall;

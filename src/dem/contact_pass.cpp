@@ -20,16 +20,19 @@ void ContactPass::walls(std::int64_t first, std::int64_t end, Vec3* force, Vec3*
       w_.wall_contacts_of(i, dt_history_, s_.f[i], s_.torque[i], force, torque);
 }
 
-void World::prepare_contact_pass() {
+void World::prepare_contact_pass(bool reset_forces) {
   ParticleState& s = particles_.state;
   const ParticleProperties& pr = particles_.props;
   const std::int64_t n = static_cast<std::int64_t>(particles_.size());
   const Vec3 gravity = settings_.gravity;
+  if (!reset_forces && !has_superquadrics_) return;
   if (has_superquadrics_) sq_bodies_.resize(n), motion_.resize(n);
 #pragma omp parallel for schedule(static)
   for (std::int64_t i = 0; i < n; ++i) {
-    s.f[i] = pr.mass[i] * gravity;
-    s.torque[i] = Vec3::Zero();
+    if (reset_forces) {
+      s.f[i] = pr.mass[i] * gravity;
+      s.torque[i] = Vec3::Zero();
+    }
     if (has_superquadrics_) {
       sq_bodies_[i] = superquadric_body(particles_, i);
       motion_[i] = motion_from_arrays(i);

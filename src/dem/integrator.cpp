@@ -241,9 +241,10 @@ void free_rotation(Quat& q, Vec3& L, const Vec3& inertia, double dt) {
   L = lane_of(Ll, 0);
 }
 
-double kick_drift(Particles& p, double dt, bool sphere_orientation) {
+double kick_drift(Particles& p, double dt, bool sphere_orientation, const Vec3& gravity) {
   ParticleState& s = p.state;
   const ParticleProperties& pr = p.props;
+  const std::size_t n = p.size();
   const std::size_t blocks = blocks_of_four(p.size());
   const double h = 0.5 * dt;
   double vmax2 = 0;
@@ -252,12 +253,16 @@ double kick_drift(Particles& p, double dt, bool sphere_orientation) {
 #pragma omp parallel for schedule(static) reduction(max : vmax2)
   for (std::size_t pair = 0; pair < pairs; ++pair) {
     const std::size_t b0 = 2 * pair, b1 = std::min(blocks, b0 + 2);
-    if (!sphere_blocks(p, b0, b1)) {
+    if (!sphere_blocks(p, b0, b1))
       vmax2 = std::max(vmax2, kick_drift_mixed(p, b0, b1, h, dt, sphere_orientation));
-      continue;
+    else
+      for (std::size_t block = b0; block < b1; ++block)
+        vmax2 = std::max(vmax2, kick_drift_sphere_block(s, pr, 4 * block, h, dt, sphere_orientation));
+    // The forces' last reader is done with these grains, whose lines are still in cache.
+    for (std::size_t i = 4 * b0, end = std::min(4 * b1, n); i < end; ++i) {
+      s.f[i] = pr.mass[i] * gravity;
+      s.torque[i] = Vec3::Zero();
     }
-    for (std::size_t block = b0; block < b1; ++block)
-      vmax2 = std::max(vmax2, kick_drift_sphere_block(s, pr, 4 * block, h, dt, sphere_orientation));
   }
   return std::sqrt(vmax2);
 }

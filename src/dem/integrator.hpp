@@ -16,8 +16,10 @@ namespace drumroll::dem {
 
 // v += dt/2 f/m, x += dt v; angular half kick and the free rotation over dt (for spheres only
 // if sphere_orientation: theirs is output only). Returns the largest grain speed over the
-// drift, for the neighbour-list staleness bound.
-double kick_drift(Particles& p, double dt, bool sphere_orientation);
+// drift, for the neighbour-list staleness bound. Then, the step's forces read for the last time,
+// sets each grain's force to its weight m gravity and its torque to zero, where the step's
+// contact pass starts adding: in the pass that reads them anyway, not in a pass of its own.
+double kick_drift(Particles& p, double dt, bool sphere_orientation, const Vec3& gravity);
 // v += dt/2 f/m; angular half kick.
 void kick(Particles& p, double dt);
 

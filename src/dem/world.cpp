@@ -44,7 +44,7 @@ void World::choose_reference_height() {
 void World::initialize() {
   choose_reference_height();
   rebuild_contacts();
-  compute_forces(0.0);
+  compute_forces(0.0, true);
   initial_energy_ = energy().mechanical();
   initialized_ = true;
 }
@@ -53,7 +53,7 @@ Particles World::take_particles() {
   Particles out = std::move(particles_);
   particles_ = Particles{};
   rebuild_contacts();
-  compute_forces(0.0);
+  compute_forces(0.0, true);
   initial_energy_ = energy().mechanical();
   return out;
 }
@@ -77,7 +77,8 @@ void World::step() {
   double max_speed = 0;
   {
     ScopedTimer t(profile_.integrate);
-    max_speed = kick_drift(particles_, dt, settings_.sphere_orientation);  // v(n+1/2), x(n+1), q(n+1)
+    // v(n+1/2), x(n+1), q(n+1); forces and torques left at the grains' weights and zero
+    max_speed = kick_drift(particles_, dt, settings_.sphere_orientation, settings_.gravity);
   }
   {
     ScopedTimer t(profile_.walls_move);
@@ -87,7 +88,7 @@ void World::step() {
     ScopedTimer t(profile_.neighbors);
     if (contacts_stale(max_speed)) rebuild_contacts();
   }
-  compute_forces(dt);  // contacts at x(n+1) with v(n+1/2); losses of the step into the ledger:
+  compute_forces(dt, false);  // contacts at x(n+1) with v(n+1/2); losses of the step into the ledger:
                        // prepare_contact_pass, contact_pass, sum_wall_loads
   {
     ScopedTimer t(profile_.integrate);
@@ -100,9 +101,9 @@ void World::step() {
 // The wall contacts are evaluated inside the contact pass, range by range: their phase in the
 // profile is their threads' time over the threads and the sum of their loads, the pair phase the
 // rest of the pass.
-void World::compute_forces(double dt_history) {
+void World::compute_forces(double dt_history, bool reset_forces) {
   const double start = omp_get_wtime();
-  prepare_contact_pass();
+  prepare_contact_pass(reset_forces);
   const double wall_share = contact_pass(dt_history);
   const double sum_start = omp_get_wtime();
   sum_wall_loads();

@@ -111,11 +111,12 @@ class World {
   void rebuild_contacts();
   void sort_particles_spatially(std::vector<std::int32_t>& old_of_new);
   void build_wall_candidates(const std::vector<std::int32_t>& old_of_new);
-  // The contact pass's stages (contact_pass.cpp), in order: forces reset to gravity and the
-  // super-quadrics' bodies and motion records prepared; every range of grains' pairs, then its
+  // The contact pass's stages (contact_pass.cpp), in order: forces reset to gravity (unless
+  // kick_drift has done so: not reset_forces) and the super-quadrics' bodies and motion records
+  // prepared; every range of grains' pairs, then its
   // wall contacts, on the slab schedule (returns the wall contacts' share of the time, their
   // thread time over the threads, for the profile); the walls' loads summed.
-  void prepare_contact_pass();
+  void prepare_contact_pass(bool reset_forces);
   double contact_pass(double dt_history);
   void sum_wall_loads();
   friend class ContactPass;
@@ -123,7 +124,7 @@ class World {
   // wall_force and wall_torque (one entry per wall).
   void wall_contacts_of(std::size_t i, double dt_history, Vec3& f, Vec3& torque, Vec3* wall_force,
                         Vec3* wall_torque);
-  void compute_forces(double dt_history);  // the three stages above, timed into the profile
+  void compute_forces(double dt_history, bool reset_forces);  // the three stages above, timed into the profile
   void mark_active_pairs();  // pair_active_ from pair_history_, after a restore (a rebuild sets it as it carries histories over)
 
   Particles particles_;

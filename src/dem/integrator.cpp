@@ -177,11 +177,13 @@ void turn_spheres(ParticleState& st, std::size_t first, double h) {
     for (int k = 0; k < 4; ++k) store(k, renormalisation(e[k]));
 }
 
-// Opening kick, drift and (if turn) turn of four whole spheres from `first`; returns the largest
-// squared speed.
+// Opening kick, drift and (if turn) turn of four whole spheres from `first`, after the step
+// before's closing kick if closing_kick; returns the largest squared speed.
 double kick_drift_sphere_block(ParticleState& s, const ParticleProperties& pr, std::size_t first, double h,
-                               double dt, bool turn) {
-  const double vmax2 = kick_drift_spheres(s, SphereBlock(pr, first, h), first, dt);
+                               double dt, bool turn, bool closing_kick = false) {
+  const SphereBlock b(pr, first, h);
+  if (closing_kick) kick_spheres(s, b, first);
+  const double vmax2 = kick_drift_spheres(s, b, first, dt);
   if (turn) turn_spheres(s, first, h);
   return vmax2;
 }
@@ -228,6 +230,58 @@ bool sphere_blocks(const Particles& p, std::size_t b0, std::size_t b1) {
   return vmax2;
 }
 
+// The closing half kick of the four grains of `block` (fewer at the end): v and omega advance
+// by h a.
+void kick_block(Particles& p, std::size_t block, double h) {
+  ParticleState& s = p.state;
+  const ParticleProperties& pr = p.props;
+  const std::size_t first = 4 * block, end = std::min(first + 4, p.size());
+  const int members = anisotropic_members(p, block);
+  if (members == 0 && end == first + 4) {
+    kick_spheres(s, SphereBlock(pr, first, h), first);
+    return;
+  }
+  for (std::size_t i = first; i < end; ++i) {
+    s.v[i] += h * pr.inv_mass[i] * s.f[i];
+    if (isotropic(pr, i)) s.omega[i] += h * pr.inv_inertia[i].x() * s.torque[i];
+  }
+  if (members == 0) return;
+  const AnisotropicBlock g(p, block, members);
+  const Vec3Lanes omega = g.angular_velocity(g.kicked_momentum(h));
+  g.for_each([&](std::size_t i, int k) { s.omega[i] = lane_of(omega, k); });
+}
+
+// kick_drift, after the step before's closing kick if closing_kick: one pass over the grains
+// for both (every grain gets the same operations as from kick, then kick_drift).
+double kick_drift_pass(Particles& p, double dt, bool sphere_orientation, const Vec3& gravity, bool closing_kick) {
+  ParticleState& s = p.state;
+  const ParticleProperties& pr = p.props;
+  const std::size_t n = p.size();
+  const std::size_t blocks = blocks_of_four(n);
+  const double h = 0.5 * dt;
+  double vmax2 = 0;
+  // Blocks go in pairs so that two blocks with full inertia tensors turn side by side.
+  const std::size_t pairs = (blocks + 1) / 2;
+#pragma omp parallel for schedule(static) reduction(max : vmax2)
+  for (std::size_t pair = 0; pair < pairs; ++pair) {
+    const std::size_t b0 = 2 * pair, b1 = std::min(blocks, b0 + 2);
+    if (!sphere_blocks(p, b0, b1)) {
+      if (closing_kick)
+        for (std::size_t block = b0; block < b1; ++block) kick_block(p, block, h);
+      vmax2 = std::max(vmax2, kick_drift_mixed(p, b0, b1, h, dt, sphere_orientation));
+    } else {
+      for (std::size_t block = b0; block < b1; ++block)
+        vmax2 = std::max(vmax2, kick_drift_sphere_block(s, pr, 4 * block, h, dt, sphere_orientation, closing_kick));
+    }
+    // The forces' last reader is done with these grains, whose lines are still in cache.
+    for (std::size_t i = 4 * b0, end = std::min(4 * b1, n); i < end; ++i) {
+      s.f[i] = pr.mass[i] * gravity;
+      s.torque[i] = Vec3::Zero();
+    }
+  }
+  return std::sqrt(vmax2);
+}
+
 }  // namespace
 
 void free_rotation(Quat& q, Vec3& L, const Vec3& inertia, double dt) {
@@ -242,53 +296,18 @@ void free_rotation(Quat& q, Vec3& L, const Vec3& inertia, double dt) {
 }
 
 double kick_drift(Particles& p, double dt, bool sphere_orientation, const Vec3& gravity) {
-  ParticleState& s = p.state;
-  const ParticleProperties& pr = p.props;
-  const std::size_t n = p.size();
-  const std::size_t blocks = blocks_of_four(p.size());
-  const double h = 0.5 * dt;
-  double vmax2 = 0;
-  // Blocks go in pairs so that two blocks with full inertia tensors turn side by side.
-  const std::size_t pairs = (blocks + 1) / 2;
-#pragma omp parallel for schedule(static) reduction(max : vmax2)
-  for (std::size_t pair = 0; pair < pairs; ++pair) {
-    const std::size_t b0 = 2 * pair, b1 = std::min(blocks, b0 + 2);
-    if (!sphere_blocks(p, b0, b1))
-      vmax2 = std::max(vmax2, kick_drift_mixed(p, b0, b1, h, dt, sphere_orientation));
-    else
-      for (std::size_t block = b0; block < b1; ++block)
-        vmax2 = std::max(vmax2, kick_drift_sphere_block(s, pr, 4 * block, h, dt, sphere_orientation));
-    // The forces' last reader is done with these grains, whose lines are still in cache.
-    for (std::size_t i = 4 * b0, end = std::min(4 * b1, n); i < end; ++i) {
-      s.f[i] = pr.mass[i] * gravity;
-      s.torque[i] = Vec3::Zero();
-    }
-  }
-  return std::sqrt(vmax2);
+  return kick_drift_pass(p, dt, sphere_orientation, gravity, false);
+}
+
+double kick_then_kick_drift(Particles& p, double dt, bool sphere_orientation, const Vec3& gravity) {
+  return kick_drift_pass(p, dt, sphere_orientation, gravity, true);
 }
 
 void kick(Particles& p, double dt) {
-  ParticleState& s = p.state;
-  const ParticleProperties& pr = p.props;
   const std::size_t blocks = blocks_of_four(p.size());
   const double h = 0.5 * dt;
 #pragma omp parallel for schedule(static)
-  for (std::size_t block = 0; block < blocks; ++block) {
-    const std::size_t first = 4 * block, end = std::min(first + 4, p.size());
-    const int members = anisotropic_members(p, block);
-    if (members == 0 && end == first + 4) {
-      kick_spheres(s, SphereBlock(pr, first, h), first);
-      continue;
-    }
-    for (std::size_t i = first; i < end; ++i) {
-      s.v[i] += h * pr.inv_mass[i] * s.f[i];
-      if (isotropic(pr, i)) s.omega[i] += h * pr.inv_inertia[i].x() * s.torque[i];
-    }
-    if (members == 0) continue;
-    const AnisotropicBlock g(p, block, members);
-    const Vec3Lanes omega = g.angular_velocity(g.kicked_momentum(h));
-    g.for_each([&](std::size_t i, int k) { s.omega[i] = lane_of(omega, k); });
-  }
+  for (std::size_t block = 0; block < blocks; ++block) kick_block(p, block, h);
 }
 
 }  // namespace drumroll::dem

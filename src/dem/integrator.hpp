@@ -22,6 +22,9 @@ namespace drumroll::dem {
 double kick_drift(Particles& p, double dt, bool sphere_orientation, const Vec3& gravity);
 // v += dt/2 f/m; angular half kick.
 void kick(Particles& p, double dt);
+// kick (the closing half kick of the step before), then kick_drift, in one pass over the grains
+// instead of two: the same operations on every grain, so the same results to the bit.
+double kick_then_kick_drift(Particles& p, double dt, bool sphere_orientation, const Vec3& gravity);
 
 // Exact torque-free rotation of one body over dt, DLM splitting (exposed for tests).
 void free_rotation(Quat& q, Vec3& angular_momentum_body, const Vec3& inertia, double dt);

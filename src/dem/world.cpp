@@ -70,32 +70,38 @@ void World::restart_clock_and_ledger() {
   initial_energy_ = energy().mechanical();
 }
 
-// One velocity-Verlet step. The phases, in order:
-void World::step() {
+void World::step() { steps(1); }
+
+// Velocity-Verlet steps. The phases of one, in order:
+void World::steps(std::int64_t n) {
   if (!initialized_) initialize();
   const double dt = settings_.dt;
-  double max_speed = 0;
-  {
+  for (std::int64_t k = 0; k < n; ++k) {
+    double max_speed = 0;
+    {
+      // v(n+1/2), x(n+1), q(n+1), the step before's closing kick first unless this is the first
+      // of the n; forces and torques left at the grains' weights and zero.
+      ScopedTimer t(profile_.integrate);
+      max_speed = k == 0 ? kick_drift(particles_, dt, settings_.sphere_orientation, settings_.gravity)
+                         : kick_then_kick_drift(particles_, dt, settings_.sphere_orientation, settings_.gravity);
+    }
+    {
+      ScopedTimer t(profile_.walls_move);
+      advance_walls();  // walls with a constant twist move to t(n+1)
+    }
+    {
+      ScopedTimer t(profile_.neighbors);
+      if (contacts_stale(max_speed)) rebuild_contacts();
+    }
+    compute_forces(dt, false);  // contacts at x(n+1) with v(n+1/2); losses of the step into the ledger:
+                                // prepare_contact_pass, contact_pass, sum_wall_loads
+    time_ += dt;
+    ++steps_;
+  }
+  if (n > 0) {
     ScopedTimer t(profile_.integrate);
-    // v(n+1/2), x(n+1), q(n+1); forces and torques left at the grains' weights and zero
-    max_speed = kick_drift(particles_, dt, settings_.sphere_orientation, settings_.gravity);
+    kick(particles_, dt);  // v(n+1) of the last step
   }
-  {
-    ScopedTimer t(profile_.walls_move);
-    advance_walls();  // walls with a constant twist move to t(n+1)
-  }
-  {
-    ScopedTimer t(profile_.neighbors);
-    if (contacts_stale(max_speed)) rebuild_contacts();
-  }
-  compute_forces(dt, false);  // contacts at x(n+1) with v(n+1/2); losses of the step into the ledger:
-                       // prepare_contact_pass, contact_pass, sum_wall_loads
-  {
-    ScopedTimer t(profile_.integrate);
-    kick(particles_, dt);  // v(n+1)
-  }
-  time_ += dt;
-  ++steps_;
 }
 
 // The wall contacts are evaluated inside the contact pass, range by range: their phase in the

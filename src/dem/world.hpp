@@ -55,6 +55,10 @@ class World {
   // Computes the forces of the initial state and records E_0. Call once before step().
   void initialize();
   void step();
+  // n steps, with nothing looking at the grains in between: the state after them is the same to
+  // the bit as after n step() calls, and each step's closing half kick shares one pass over the
+  // grains with the next step's opening kick and drift (kick_then_kick_drift).
+  void steps(std::int64_t n);
 
   // Removes every grain (the frozen-fill check hands them to the rigid body).
   Particles take_particles();

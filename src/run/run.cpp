@@ -63,13 +63,21 @@ std::optional<std::string> time_loop(const Scenario& s, const RunScene& rs, RunR
   coupling::ContainerMotion* motion = rs.motion.get();
   std::optional<std::string> trouble = recorder.unstable_at_start();
   if (const auto& why = recorder.ended_at_start()) result.status = RunStatus::Stopped, result.message = *why;
+  // The caller's stop test runs every kStopCheck steps.
+  constexpr std::int64_t kStopCheck = 64;
   try {
     while (world.steps() < rs.schedule.total_steps && !trouble && result.status == RunStatus::Completed) {
       if (motion) {
-        dem::ScopedTimer t(world.profile().coupling);
-        motion->before_step(world);
+        {
+          dem::ScopedTimer t(world.profile().coupling);
+          motion->before_step(world);
+        }
+        world.step();
+      } else {
+        // Nothing moves the container between steps: run to the next step anything reads the
+        // grains at, or the next stop test, in one go.
+        world.steps(std::min(recorder.steps_to_next_record(), kStopCheck - world.steps() % kStopCheck));
       }
-      world.step();
       if (motion) {
         dem::ScopedTimer t(world.profile().coupling);
         motion->after_step(world);
@@ -77,7 +85,7 @@ std::optional<std::string> time_loop(const Scenario& s, const RunScene& rs, RunR
       trouble = recorder.after_step();
       const std::int64_t k = world.steps();
       if (g_signal.load() != 0 ||
-          ((k & 63) == 0 &&
+          (k % kStopCheck == 0 &&
            stop_requested({false, world.time(), s.simulation.t_end, k, rs.schedule.total_steps, world.particles().size()}))) {
         result.status = RunStatus::Interrupted;
         result.message = "interrupted " + interrupted_by() + " at t = " + std::to_string(world.time()) + " s";

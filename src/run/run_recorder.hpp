@@ -2,6 +2,7 @@
 // Everything a run records: run.h5 (series, snapshots, the container's table), checkpoints,
 // progress lines, and at the end summary.json, kinematics.csv and the closing report. A resumed
 // run's recorder reopens the folder and restores the state its checkpoint holds, in one place.
+#include <algorithm>
 #include <cstdint>
 #include <iosfwd>
 #include <memory>
@@ -37,6 +38,16 @@ class RunRecorder {
   // resumed from the checkpoint written at its end keeps the reason it ended.
   const std::optional<std::string>& unstable_at_start() const { return unstable_at_start_; }
   const std::optional<std::string>& ended_at_start() const { return ended_at_start_; }
+  // Steps from now to the next one after which the recorder reads the grains (a series row, a
+  // snapshot, a checkpoint) or the run ends, at least 1: the time loop may take them without a
+  // look in between (dem::World::steps).
+  std::int64_t steps_to_next_record() const {
+    const std::int64_t k = world_.steps();
+    std::int64_t n = std::max<std::int64_t>(total_steps_ - k, 1);
+    for (std::int64_t every : {series_every_, snapshot_every_, checkpoint_every_})
+      if (every > 0) n = std::min(n, every - k % every);
+    return n;
+  }
   void checkpoint_if_due() {
     if (checkpoint_every_ > 0 && world_.steps() % checkpoint_every_ == 0 && world_.steps() < total_steps_) checkpoint();
   }

@@ -100,3 +100,61 @@ angular_velocity = [0, 30, 0]
   }
   CHECK(a.world->pair_contacts() > 50);  // the bed touches: the pair pass did work
 }
+
+TEST_CASE("steps taken many at a time end in the state of single steps, to the bit", "[dem]") {
+  // World::steps merges each step's closing half kick with the next step's opening kick and
+  // drift; the grains must not see the difference. Spheres (blocks of four and a last, short
+  // block) and super-quadrics (blocks with full inertia tensors), with a turning wall.
+  const char* spheres = R"(
+[simulation]
+dt_fraction = 0.1
+[particles]
+count = 1499
+radius_min = 0.5e-3
+radius_max = 0.7e-3
+region_min = [-0.006, 0.0, -0.006]
+region_max = [0.006, 0.04, 0.006]
+settle_time = 0.0
+[[wall]]
+type = "plane"
+normal = [0, 1, 0]
+[[wall]]
+type = "cylinder"
+origin = [0, 0.02, 0]
+axis = [0, 1, 0]
+radius = 0.0075
+length = 0.06
+capped = false
+angular_velocity = [0, 30, 0]
+)";
+  const char* superquadrics = R"(
+[simulation]
+dt_fraction = 0.15
+gravity = [0, -100, 0]
+[particles]
+shape = "superquadric"
+count = 301
+major_axis_min = 0.8e-3
+major_axis_max = 1.6e-3
+seed = 3
+region_min = [-0.005, 0.0, -0.005]
+region_max = [0.005, 0.04, 0.005]
+settle_time = 0.0
+[[wall]]
+type = "plane"
+normal = [0, 1, 0]
+)";
+  for (const auto& [toml, duration] : {std::pair{spheres, 0.05}, std::pair{superquadrics, 0.03}}) {
+    Scene one = test::scene_from(toml), many = test::scene_from(toml);
+    const auto total = static_cast<std::int64_t>(duration / one.world->dt());
+    for (std::int64_t k = 0; k < total; ++k) one.world->step();
+    for (std::int64_t done = 0; done < total; done += 37) many.world->steps(std::min<std::int64_t>(37, total - done));
+    REQUIRE(many.world->steps() == total);
+    CHECK(grains_alike(one, many) == one.world->particles().size());
+    CHECK(one.world->particles().state.f == many.world->particles().state.f);
+    CHECK(one.world->particles().state.torque == many.world->particles().state.torque);
+    CHECK(one.world->walls()[0].force == many.world->walls()[0].force);
+    CHECK(one.world->energy().dissipated_total() == many.world->energy().dissipated_total());
+    CHECK(one.world->energy().dissipated_total() > 0);  // the grains met: the steps did work
+  }
+}

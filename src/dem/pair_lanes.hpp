@@ -17,7 +17,9 @@
 
 namespace drumroll::dem {
 
-inline constexpr int kPairLanes = 8;
+// Sixteen: each field fills two AVX-512 registers (four AVX2 ones), whose chains of square roots
+// and divisions then overlap; faster than eight (bench/CHANGELOG.md).
+inline constexpr int kPairLanes = 16;
 
 // What the pair pass reads of a grain's motion, copied from the particle arrays once a step:
 // two cache lines instead of one in each of six arrays. The force pass gathers it for both grains

@@ -95,7 +95,9 @@ TEST_CASE("Pairs in lanes match the scalar contact law", "[dem]") {
     CHECK(std::abs(lanes.e_normal[l] - e.e_normal) <= 1e-12 * e_scale + 1e-12 * std::abs(e.e_normal));
     CHECK(std::abs(lanes.e_tangential[l] - e.e_tangential) <= 1e-12 * e_scale + 1e-12 * std::abs(e.e_tangential));
     CHECK(std::abs(lanes.e_sliding[l] - e.e_sliding) <= 1e-10 * e_scale + 1e-10 * std::abs(e.e_sliding));
-    CHECK(lanes.overlap[l] == Approx(e.overlap).epsilon(1e-12));
+    // The overlap is r_i + r_j less the distance: its round-off is that of an O(r) number
+    // (1e-14 r is ~30 units in the last place of the distance), not of the overlap itself.
+    CHECK(std::abs(lanes.overlap[l] - e.overlap) <= 1e-12 * e.overlap + 1e-14 * r);
     CHECK(lanes.damping[l] == Approx(e.damping).epsilon(1e-14));
   };
   for (const LawTerms* law : {&base, &clipped, &frictionless, &rough}) {

@@ -99,7 +99,7 @@ SettledSample settle_sample(const dem::World& world, const Scenario& s, std::siz
   const double t0 = omp_get_wtime();
   const auto check = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(2e-3 / sample.dt())));
   while (sample.time() < 0.3) {
-    for (std::int64_t k = 0; k < check; ++k) sample.step();
+    sample.steps(check);
     if (sample.time() >= 0.05 && rms_speed(sample.particles()) < s.population.settle_speed) break;
   }
   out.grains = n, out.settle_time = sample.time(), out.settle_seconds = omp_get_wtime() - t0;

@@ -26,7 +26,7 @@ void settle_bed(const Scenario& s, Scene& scene, std::ostream& log, const std::f
   double last_report = t0;
   std::int64_t last_steps = 0;
   while (world.time() < s.population.settle_time) {
-    for (std::int64_t k = 0; k < check; ++k) world.step();
+    world.steps(check);
     if (interrupted && interrupted()) throw SettlingInterrupted(world.time());
     info.rms_speed = rms_speed(world.particles());
     if (world.time() >= min_time && info.rms_speed < s.population.settle_speed) break;

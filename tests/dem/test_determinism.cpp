@@ -3,14 +3,71 @@
 #include <catch2/catch.hpp>
 #include <omp.h>
 
+#include <string>
+
 #include "support/fixtures.hpp"
 
 using namespace drumroll;
 
 namespace {
 
+// Spheres falling into a turning open cylinder on a floor, `count` of them.
+std::string sphere_scene(int count) {
+  return R"(
+[simulation]
+dt_fraction = 0.1
+[particles]
+count = )" + std::to_string(count) + R"(
+radius_min = 0.5e-3
+radius_max = 0.7e-3
+region_min = [-0.006, 0.0, -0.006]
+region_max = [0.006, 0.04, 0.006]
+settle_time = 0.0
+[[wall]]
+type = "plane"
+normal = [0, 1, 0]
+[[wall]]
+type = "cylinder"
+origin = [0, 0.02, 0]
+axis = [0, 1, 0]
+radius = 0.0075
+length = 0.06
+capped = false
+angular_velocity = [0, 30, 0]
+)";
+}
+
+// The same for `count` super-quadrics, at ten g: the bed forms within a test's time.
+std::string superquadric_scene(int count) {
+  return R"(
+[simulation]
+dt_fraction = 0.15
+gravity = [0, -100, 0]
+[particles]
+shape = "superquadric"
+count = )" + std::to_string(count) + R"(
+major_axis_min = 0.8e-3
+major_axis_max = 1.6e-3
+seed = 3
+region_min = [-0.005, 0.0, -0.005]
+region_max = [0.005, 0.04, 0.005]
+settle_time = 0.0
+[[wall]]
+type = "plane"
+normal = [0, 1, 0]
+[[wall]]
+type = "cylinder"
+origin = [0, 0.03, 0]
+axis = [0, 1, 0]
+radius = 0.0075
+length = 0.08
+capped = false
+angular_velocity = [0, 30, 0]
+)";
+}
+
 // The scene of `toml` run for `duration` on `threads` threads.
-Scene trajectory(const char* toml, int threads, double duration) {
+Scene trajectory(const std::string& toml, int threads, double duration) {
   omp_set_num_threads(threads);
   Scene scene = test::scene_from(toml);
   test::run_for(*scene.world, duration);
@@ -34,28 +91,7 @@ std::size_t grains_alike(const Scene& a, const Scene& b) {
 }  // namespace
 
 TEST_CASE("results for 1 and 2 threads are bitwise identical", "[dem]") {
-  const char* toml = R"(
-[simulation]
-dt_fraction = 0.1
-[particles]
-count = 1500
-radius_min = 0.5e-3
-radius_max = 0.7e-3
-region_min = [-0.006, 0.0, -0.006]
-region_max = [0.006, 0.04, 0.006]
-settle_time = 0.0
-[[wall]]
-type = "plane"
-normal = [0, 1, 0]
-[[wall]]
-type = "cylinder"
-origin = [0, 0.02, 0]
-axis = [0, 1, 0]
-radius = 0.0075
-length = 0.06
-capped = false
-angular_velocity = [0, 30, 0]
-)";
+  const std::string toml = sphere_scene(1500);
   Scene a = trajectory(toml, 1, 0.05), b = trajectory(toml, 2, 0.05);
   CHECK(grains_alike(a, b) == a.world->particles().size());
   CHECK(a.world->walls()[1].force == b.world->walls()[1].force);
@@ -66,31 +102,7 @@ angular_velocity = [0, 30, 0]
 TEST_CASE("super-quadrics: 1, 2 and 3 threads give bitwise identical trajectories", "[dem]") {
   // The pair pass hands runs of slabs to threads by their last cost and lets a thread that is
   // done take others' runs: which thread evaluates a run must not matter.
-  const char* toml = R"(
-[simulation]
-dt_fraction = 0.15
-gravity = [0, -100, 0]  # ten g: the bed forms within the test's time
-[particles]
-shape = "superquadric"
-count = 300
-major_axis_min = 0.8e-3
-major_axis_max = 1.6e-3
-seed = 3
-region_min = [-0.005, 0.0, -0.005]
-region_max = [0.005, 0.04, 0.005]
-settle_time = 0.0
-[[wall]]
-type = "plane"
-normal = [0, 1, 0]
-[[wall]]
-type = "cylinder"
-origin = [0, 0.03, 0]
-axis = [0, 1, 0]
-radius = 0.0075
-length = 0.08
-capped = false
-angular_velocity = [0, 30, 0]
-)";
+  const std::string toml = superquadric_scene(300);
   Scene a = trajectory(toml, 1, 0.03);
   for (int threads : {2, 3}) {
     Scene b = trajectory(toml, threads, 0.03);
@@ -105,46 +117,7 @@ TEST_CASE("steps taken many at a time end in the state of single steps, to the b
   // World::steps merges each step's closing half kick with the next step's opening kick and
   // drift; the grains must not see the difference. Spheres (blocks of four and a last, short
   // block) and super-quadrics (blocks with full inertia tensors), with a turning wall.
-  const char* spheres = R"(
-[simulation]
-dt_fraction = 0.1
-[particles]
-count = 1499
-radius_min = 0.5e-3
-radius_max = 0.7e-3
-region_min = [-0.006, 0.0, -0.006]
-region_max = [0.006, 0.04, 0.006]
-settle_time = 0.0
-[[wall]]
-type = "plane"
-normal = [0, 1, 0]
-[[wall]]
-type = "cylinder"
-origin = [0, 0.02, 0]
-axis = [0, 1, 0]
-radius = 0.0075
-length = 0.06
-capped = false
-angular_velocity = [0, 30, 0]
-)";
-  const char* superquadrics = R"(
-[simulation]
-dt_fraction = 0.15
-gravity = [0, -100, 0]
-[particles]
-shape = "superquadric"
-count = 301
-major_axis_min = 0.8e-3
-major_axis_max = 1.6e-3
-seed = 3
-region_min = [-0.005, 0.0, -0.005]
-region_max = [0.005, 0.04, 0.005]
-settle_time = 0.0
-[[wall]]
-type = "plane"
-normal = [0, 1, 0]
-)";
-  for (const auto& [toml, duration] : {std::pair{spheres, 0.05}, std::pair{superquadrics, 0.03}}) {
+  for (const auto& [toml, duration] : {std::pair{sphere_scene(1499), 0.05}, std::pair{superquadric_scene(301), 0.03}}) {
     Scene one = test::scene_from(toml), many = test::scene_from(toml);
     const auto total = static_cast<std::int64_t>(duration / one.world->dt());
     for (std::int64_t k = 0; k < total; ++k) one.world->step();

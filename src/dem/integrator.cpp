@@ -80,18 +80,33 @@ void kick_and_turn(ParticleState& s, AnisotropicBlock* g, double h, double dt) {
 }
 
 // Four spheres in a row. Their Vec3 entries are 12 consecutive doubles in each array, so the
-// translational and angular kicks and the drift run as flat loops of 12 that the compiler turns
-// into a few vector instructions; grain by grain the same arithmetic costs ~140 scalar
-// instructions. Every element gets exactly the grain-by-grain operations.
+// translational and angular kicks and the drift run as three vectors of four doubles each;
+// grain by grain the same arithmetic costs ~140 scalar instructions. Every element gets exactly
+// the grain-by-grain operations.
 struct SphereBlock {
-  double hm[12], hi[12];  // h / m and h / I of each element's grain
+  // h / m and h / I of each element's grain: m0 m0 m0 m1 | m1 m1 m2 m2 | m2 m3 m3 m3. Formed in
+  // registers by shuffles: written to memory as 24 scalars and read back as vectors, they stalled
+  // every load (a store cannot be forwarded to a wider load), which held the pass's largest
+  // share of samples.
+  Lanes hm[3], hi[3];
   SphereBlock(const ParticleProperties& pr, std::size_t first, double h) {
-    for (int d = 0; d < 12; ++d) {
-      hm[d] = h * pr.inv_mass[first + d / 3];
-      hi[d] = h * pr.inv_inertia[first + d / 3].x();
-    }
+    const double* m = &pr.inv_mass[first];
+    const Lanes hm4 = h * Lanes{m[0], m[1], m[2], m[3]};
+    const Lanes hi4 = h * Lanes{pr.inv_inertia[first].x(), pr.inv_inertia[first + 1].x(), pr.inv_inertia[first + 2].x(),
+                                pr.inv_inertia[first + 3].x()};
+    constexpr LaneBits k0{0, 0, 0, 1}, k1{1, 1, 2, 2}, k2{2, 3, 3, 3};
+    hm[0] = __builtin_shuffle(hm4, k0), hm[1] = __builtin_shuffle(hm4, k1), hm[2] = __builtin_shuffle(hm4, k2);
+    hi[0] = __builtin_shuffle(hi4, k0), hi[1] = __builtin_shuffle(hi4, k1), hi[2] = __builtin_shuffle(hi4, k2);
   }
 };
+
+// Lanes c (elements 4c..4c+3) of a block's 12 doubles.
+inline Lanes load_lanes(const double* a, int c) {
+  Lanes v;
+  __builtin_memcpy(&v, a + 4 * c, sizeof v);
+  return v;
+}
+inline void store_lanes(double* a, int c, const Lanes& v) { __builtin_memcpy(a + 4 * c, &v, sizeof v); }
 
 // Half kick of four spheres: v and omega advance by h a.
 void kick_spheres(ParticleState& st, const SphereBlock& b, std::size_t first) {
@@ -99,10 +114,9 @@ void kick_spheres(ParticleState& st, const SphereBlock& b, std::size_t first) {
   double* __restrict w = st.omega[first].data();
   const double* __restrict f = st.f[first].data();
   const double* __restrict t = st.torque[first].data();
-#pragma omp simd
-  for (int d = 0; d < 12; ++d) {
-    v[d] += b.hm[d] * f[d];
-    w[d] += b.hi[d] * t[d];
+  for (int c = 0; c < 3; ++c) {
+    store_lanes(v, c, load_lanes(v, c) + b.hm[c] * load_lanes(f, c));
+    store_lanes(w, c, load_lanes(w, c) + b.hi[c] * load_lanes(t, c));
   }
 }
 
@@ -117,11 +131,11 @@ double kick_drift_spheres(ParticleState& st, const SphereBlock& b, std::size_t f
   const double* __restrict w = st.omega[first].data();
   const double* __restrict f = st.f[first].data();
   const double* __restrict t = st.torque[first].data();
-#pragma omp simd
-  for (int d = 0; d < 12; ++d) {
-    x[d] += dt * v[d];
-    v_end[d] = v[d] + b.hm[d] * f[d];
-    w_end[d] = w[d] + b.hi[d] * t[d];
+  for (int c = 0; c < 3; ++c) {
+    const Lanes vc = load_lanes(v, c);
+    store_lanes(x, c, load_lanes(x, c) + dt * vc);
+    store_lanes(v_end, c, vc + b.hm[c] * load_lanes(f, c));
+    store_lanes(w_end, c, load_lanes(w, c) + b.hi[c] * load_lanes(t, c));
   }
   double vmax2 = 0;
   for (int k = 0; k < 4; ++k) vmax2 = std::max(vmax2, v[3 * k] * v[3 * k] + v[3 * k + 1] * v[3 * k + 1] + v[3 * k + 2] * v[3 * k + 2]);

@@ -35,6 +35,21 @@ struct AnisotropicBlock {
 
   AnisotropicBlock() = default;
   AnisotropicBlock(const Particles& p, std::size_t block, int members_mask) : first(4 * block), members(members_mask) {
+    if (members == 0xF) {
+      // Four members (the rule where grains have full tensors): each lane vector formed in
+      // registers. Written lane by lane into memory, every vector read that follows would wait
+      // for its four stores to reach the cache (no store forwards to a wider load).
+      const ParticleState& s = p.state;
+      const ParticleProperties& pr = p.props;
+      const std::size_t i = first;
+      auto column = [i](const std::vector<Vec3>& a, int c) { return Lanes{a[i][c], a[i + 1][c], a[i + 2][c], a[i + 3][c]}; };
+      auto vec3 = [&](const std::vector<Vec3>& a) { return Vec3Lanes{{column(a, 0), column(a, 1), column(a, 2)}}; };
+      const Quat* qs = &s.q[i];
+      q.w = Lanes{qs[0].w(), qs[1].w(), qs[2].w(), qs[3].w()};
+      for (int c = 0; c < 3; ++c) q.v[c] = Lanes{qs[0].vec()[c], qs[1].vec()[c], qs[2].vec()[c], qs[3].vec()[c]};
+      omega = vec3(s.omega), torque = vec3(s.torque), inertia = vec3(pr.inertia), inv_inertia = vec3(pr.inv_inertia);
+      return;
+    }
     for_each([&](std::size_t i, int k) {
       set_lane(q, k, p.state.q[i]);
       set_lane(omega, k, p.state.omega[i]);

@@ -25,6 +25,11 @@ void World::prepare_contact_pass(bool reset_forces) {
   const ParticleProperties& pr = particles_.props;
   const std::int64_t n = static_cast<std::int64_t>(particles_.size());
   const Vec3 gravity = settings_.gravity;
+  wall_direction_.resize(walls_.size());
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    const Wall& wall = walls_[w];
+    wall_direction_[w] = wall.direction_to_world(wall.kind == WallKind::Plane ? wall.plane.normal : Vec3::UnitZ());
+  }
   if (!reset_forces && !has_superquadrics_) return;
   if (has_superquadrics_) sq_bodies_.resize(n), motion_.resize(n);
 #pragma omp parallel for schedule(static)

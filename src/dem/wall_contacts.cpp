@@ -184,10 +184,10 @@ void World::wall_contacts_of(std::size_t i, double dt_history, Vec3& f, Vec3& to
     ContactGeometry g;
     bool touching = false;
     if (w.kind == WallKind::Plane) {
-      const Vec3 n = w.direction_to_world(w.plane.normal);
+      const Vec3& n = wall_direction_[widx];
       touching = sq ? sq_touching(superquadric_plane(body, w.pose.origin, n, g)) : sphere_plane(x, r, w.pose.origin, n, g);
     } else {
-      const Vec3 axis = w.direction_to_world(Vec3::UnitZ());
+      const Vec3& axis = wall_direction_[widx];
       const double hl = 0.5 * w.cylinder.length, R = w.cylinder.radius;
       const int feature = wall_list_.candidate[k].feature;
       const int side = feature == kCylinderCapLow ? -1 : 1;

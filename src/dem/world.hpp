@@ -165,6 +165,9 @@ class World {
     return {s.v[i], s.omega[i], s.x[i], s.v_end[i], s.omega_end[i], particles_.props.inv_mass[i]};
   }
   SlabSchedule schedule_;  // the contact pass's runs of slabs and the threads' shares of them
+  // Per wall, refreshed at the start of each contact pass: a plane's normal, a cylinder's axis,
+  // in the world frame (each grain near the wall would otherwise turn it again).
+  std::vector<Vec3> wall_direction_;
   // Per run and phase, then per wall: the loads its grains put on the walls (scratch).
   std::vector<Vec3> wall_slot_force_, wall_slot_torque_;
   bool has_superquadrics_ = false;

@@ -217,6 +217,20 @@ double kick_drift_sphere_block(ParticleState& s, const ParticleProperties& pr, s
   return vmax2;
 }
 
+// Force m gravity and torque zero for the four spheres from `first`, as three vectors of four
+// doubles each (the masses spread by shuffles, as SphereBlock's): the same products as grain by
+// grain.
+void reset_sphere_block_forces(ParticleState& s, const ParticleProperties& pr, std::size_t first, const Vec3& g) {
+  const double* m = &pr.mass[first];
+  const Lanes m4{m[0], m[1], m[2], m[3]};
+  constexpr LaneBits k0{0, 0, 0, 1}, k1{1, 1, 2, 2}, k2{2, 3, 3, 3};
+  const Lanes mass[3] = {__builtin_shuffle(m4, k0), __builtin_shuffle(m4, k1), __builtin_shuffle(m4, k2)};
+  const Lanes gravity[3] = {Lanes{g[0], g[1], g[2], g[0]}, Lanes{g[1], g[2], g[0], g[1]}, Lanes{g[2], g[0], g[1], g[2]}};
+  double* __restrict f = s.f[first].data();
+  double* __restrict t = s.torque[first].data();
+  for (int c = 0; c < 3; ++c) store_lanes(f, c, mass[c] * gravity[c]), store_lanes(t, c, Lanes{});
+}
+
 // True when blocks [b0, b1) are four whole spheres each.
 bool sphere_blocks(const Particles& p, std::size_t b0, std::size_t b1) {
   for (std::size_t block = b0; block < b1; ++block)
@@ -294,18 +308,20 @@ double kick_drift_pass(Particles& p, double dt, bool sphere_orientation, const V
 #pragma omp parallel for schedule(static) reduction(max : vmax2)
   for (std::size_t pair = 0; pair < pairs; ++pair) {
     const std::size_t b0 = 2 * pair, b1 = std::min(blocks, b0 + 2);
+    // After each block, its forces' last reader is done with them: their lines are still in cache.
     if (!sphere_blocks(p, b0, b1)) {
       if (closing_kick)
         for (std::size_t block = b0; block < b1; ++block) kick_block(p, block, h);
       vmax2 = std::max(vmax2, kick_drift_mixed(p, b0, b1, h, dt, sphere_orientation));
+      for (std::size_t i = 4 * b0, end = std::min(4 * b1, n); i < end; ++i) {
+        s.f[i] = pr.mass[i] * gravity;
+        s.torque[i] = Vec3::Zero();
+      }
     } else {
-      for (std::size_t block = b0; block < b1; ++block)
+      for (std::size_t block = b0; block < b1; ++block) {
         vmax2 = std::max(vmax2, kick_drift_sphere_block(s, pr, 4 * block, h, dt, sphere_orientation, closing_kick));
-    }
-    // The forces' last reader is done with these grains, whose lines are still in cache.
-    for (std::size_t i = 4 * b0, end = std::min(4 * b1, n); i < end; ++i) {
-      s.f[i] = pr.mass[i] * gravity;
-      s.torque[i] = Vec3::Zero();
+        reset_sphere_block_forces(s, pr, 4 * block, gravity);
+      }
     }
   }
   return std::sqrt(vmax2);

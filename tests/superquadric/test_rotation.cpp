@@ -2,6 +2,7 @@
 // momentum of torque-free motion and shows the intermediate-axis (tennis racket) instability.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <vector>
 
 #include "dem/integrator.hpp"
 #include "dem/world.hpp"
@@ -47,30 +48,42 @@ TEST_CASE("rotation about the largest or smallest axis is stable", "[superquadri
   }
 }
 
-TEST_CASE("the world's integrator conserves a free super-quadric's energy and angular momentum", "[superquadric]") {
-  Particles p;
-  SuperquadricSpec s;
-  s.half_axes = Vec3(1e-3, 0.8e-3, 0.6e-3), s.blockiness = 3.5, s.density = 1600;
-  s.angular_velocity = Vec3(5, 200, 10);
-  p.add_superquadric(s);
-  ContactLaw law;
-  WorldSettings ws;
-  ws.gravity = Vec3::Zero();
-  ws.dt = 5e-6;
-  World w(std::move(p), {}, law, law, ws);
-  w.initialize();
-  auto state = [&](double& E, Vec3& L) {
-    const auto& q = w.particles().state.q[0];
-    const Vec3 wb = q.conjugate() * w.particles().state.omega[0];
-    const Vec3& I = w.particles().props.inertia[0];
-    E = 0.5 * wb.dot(I.cwiseProduct(wb));
-    L = q * I.cwiseProduct(wb);
-  };
-  double E0, E1;
-  Vec3 L0, L1;
-  state(E0, L0);
-  for (int k = 0; k < 100000; ++k) w.step();
-  state(E1, L1);
-  CHECK(std::abs(E1 - E0) / E0 < 1e-3);
-  CHECK((L1 - L0).norm() / L0.norm() < 1e-3);
+TEST_CASE("the world's integrator conserves free super-quadrics' energy and angular momentum", "[superquadric]") {
+  // One grain alone, and eight in a row (two blocks of four, which the integrator turns side by
+  // side in lanes), far apart, each with its own spin.
+  for (const int count : {1, 8}) {
+    Particles p;
+    for (int g = 0; g < count; ++g) {
+      SuperquadricSpec s;
+      s.half_axes = Vec3(1e-3, 0.8e-3, 0.6e-3), s.blockiness = 3.5, s.density = 1600;
+      s.position = Vec3(0.01 * g, 0, 0);
+      s.angular_velocity = Vec3(5 + 3 * g, 200 - 20 * g, 10 + 7 * g);
+      p.add_superquadric(s);
+    }
+    ContactLaw law;
+    WorldSettings ws;
+    ws.gravity = Vec3::Zero();
+    ws.dt = 5e-6;
+    World w(std::move(p), {}, law, law, ws);
+    w.initialize();
+    auto state = [&](int g, double& E, Vec3& L) {
+      const auto& q = w.particles().state.q[g];
+      const Vec3 wb = q.conjugate() * w.particles().state.omega[g];
+      const Vec3& I = w.particles().props.inertia[g];
+      E = 0.5 * wb.dot(I.cwiseProduct(wb));
+      L = q * I.cwiseProduct(wb);
+    };
+    std::vector<double> E0(count);
+    std::vector<Vec3> L0(count);
+    for (int g = 0; g < count; ++g) state(g, E0[g], L0[g]);
+    for (int k = 0; k < 100000; ++k) w.step();
+    for (int g = 0; g < count; ++g) {
+      INFO("grain " << g << " of " << count);
+      double E1;
+      Vec3 L1;
+      state(g, E1, L1);
+      CHECK(std::abs(E1 - E0[g]) / E0[g] < 1e-3);
+      CHECK((L1 - L0[g]).norm() / L0[g].norm() < 1e-3);
+    }
+  }
 }

@@ -94,24 +94,27 @@ void kick_and_turn(ParticleState& s, AnisotropicBlock* g, double h, double dt) {
   }
 }
 
+// Four grains' values spread over their 12 Vec3 elements, as three vectors of four:
+// g0 g0 g0 g1 | g1 g1 g2 g2 | g2 g3 g3 g3. Formed in registers by shuffles, not written as 12
+// scalars and read back as vectors: no store forwards to a wider load, so each such read would
+// wait for its stores to reach the cache.
+inline void spread_over_elements(const Lanes& four, Lanes (&out)[3]) {
+  constexpr LaneBits k0{0, 0, 0, 1}, k1{1, 1, 2, 2}, k2{2, 3, 3, 3};
+  out[0] = __builtin_shuffle(four, k0), out[1] = __builtin_shuffle(four, k1), out[2] = __builtin_shuffle(four, k2);
+}
+
 // Four spheres in a row. Their Vec3 entries are 12 consecutive doubles in each array, so the
 // translational and angular kicks and the drift run as three vectors of four doubles each;
 // grain by grain the same arithmetic costs ~140 scalar instructions. Every element gets exactly
 // the grain-by-grain operations.
 struct SphereBlock {
-  // h / m and h / I of each element's grain: m0 m0 m0 m1 | m1 m1 m2 m2 | m2 m3 m3 m3. Formed in
-  // registers by shuffles: written to memory as 24 scalars and read back as vectors, they stalled
-  // every load (a store cannot be forwarded to a wider load), which held the pass's largest
-  // share of samples.
-  Lanes hm[3], hi[3];
+  Lanes hm[3], hi[3];  // h / m and h / I of each element's grain
   SphereBlock(const ParticleProperties& pr, std::size_t first, double h) {
     const double* m = &pr.inv_mass[first];
-    const Lanes hm4 = h * Lanes{m[0], m[1], m[2], m[3]};
-    const Lanes hi4 = h * Lanes{pr.inv_inertia[first].x(), pr.inv_inertia[first + 1].x(), pr.inv_inertia[first + 2].x(),
-                                pr.inv_inertia[first + 3].x()};
-    constexpr LaneBits k0{0, 0, 0, 1}, k1{1, 1, 2, 2}, k2{2, 3, 3, 3};
-    hm[0] = __builtin_shuffle(hm4, k0), hm[1] = __builtin_shuffle(hm4, k1), hm[2] = __builtin_shuffle(hm4, k2);
-    hi[0] = __builtin_shuffle(hi4, k0), hi[1] = __builtin_shuffle(hi4, k1), hi[2] = __builtin_shuffle(hi4, k2);
+    spread_over_elements(h * Lanes{m[0], m[1], m[2], m[3]}, hm);
+    spread_over_elements(h * Lanes{pr.inv_inertia[first].x(), pr.inv_inertia[first + 1].x(),
+                                   pr.inv_inertia[first + 2].x(), pr.inv_inertia[first + 3].x()},
+                         hi);
   }
 };
 
@@ -218,13 +221,11 @@ double kick_drift_sphere_block(ParticleState& s, const ParticleProperties& pr, s
 }
 
 // Force m gravity and torque zero for the four spheres from `first`, as three vectors of four
-// doubles each (the masses spread by shuffles, as SphereBlock's): the same products as grain by
-// grain.
+// doubles each: the same products as grain by grain.
 void reset_sphere_block_forces(ParticleState& s, const ParticleProperties& pr, std::size_t first, const Vec3& g) {
   const double* m = &pr.mass[first];
-  const Lanes m4{m[0], m[1], m[2], m[3]};
-  constexpr LaneBits k0{0, 0, 0, 1}, k1{1, 1, 2, 2}, k2{2, 3, 3, 3};
-  const Lanes mass[3] = {__builtin_shuffle(m4, k0), __builtin_shuffle(m4, k1), __builtin_shuffle(m4, k2)};
+  Lanes mass[3];
+  spread_over_elements(Lanes{m[0], m[1], m[2], m[3]}, mass);
   const Lanes gravity[3] = {Lanes{g[0], g[1], g[2], g[0]}, Lanes{g[1], g[2], g[0], g[1]}, Lanes{g[2], g[0], g[1], g[2]}};
   double* __restrict f = s.f[first].data();
   double* __restrict t = s.torque[first].data();

@@ -12,16 +12,18 @@
 namespace drumroll::dem {
 
 void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& bound_radius,
-                         double skin) {
+                         double skin, const CellGrid* sorted_by) {
   const std::int32_t n = static_cast<std::int32_t>(x.size());
   x_at_build_ = x;
   double rmax = 0;
   for (double r : bound_radius) rmax = std::max(rmax, r);
-  grid_.build(x, 2.0 * rmax + skin, std::max<std::size_t>(8 * x.size(), 4096));
-  const auto& cstart = grid_.start();
-  const auto& csorted = grid_.sorted();
-  const Eigen::Vector3i dims = grid_.dims();
-  const double h = grid_.cell_size();
+  const bool given = sorted_by != nullptr && n > 0 && sorted_by->start().back() == n;
+  if (!given) grid_.build(x, 2.0 * rmax + skin, std::max<std::size_t>(8 * x.size(), 4096));
+  const CellGrid& grid = given ? *sorted_by : grid_;
+  const auto& cstart = grid.start();
+  const auto& csorted = grid.sorted();
+  const Eigen::Vector3i dims = grid.dims();
+  const double h = grid.cell_size();
 
   start.assign(n + 1, 0);
   // Slabs: layers across the major axis, grouped as thick as the longest reach (in cells).
@@ -29,17 +31,24 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
   for (std::int32_t i = 0; i < n; ++i)
     reach_max = std::max(reach_max, static_cast<int>(std::ceil((bound_radius[i] + rmax + skin) / h)));
   slab_start.clear();
-  int current = -1;
-  for (std::int32_t i = 0; i < n; ++i) {
-    const int slab = grid_.layer(grid_.coords_of(x[i])) / reach_max;
-    if (slab < current) throw std::logic_error("NeighborList::build: particles are not sorted by cell");
-    while (current < slab) slab_start.push_back(i), ++current;
+  if (given) {
+    // Sorted by cell, a layer's grains are its cells' range of the order, and the last layer
+    // holds the grain farthest along the axis: the same slabs as grain by grain below.
+    const std::int64_t cells_per_layer = std::int64_t(dims[grid.axis(0)]) * dims[grid.axis(1)];
+    for (int layer = 0; layer < grid.layers(); layer += reach_max) slab_start.push_back(cstart[layer * cells_per_layer]);
+  } else {
+    int current = -1;
+    for (std::int32_t i = 0; i < n; ++i) {
+      const int slab = grid.layer(grid.coords_of(x[i])) / reach_max;
+      if (slab < current) throw std::logic_error("NeighborList::build: particles are not sorted by cell");
+      while (current < slab) slab_start.push_back(i), ++current;
+    }
   }
   slab_start.push_back(n);
   // Sorted by this grid's cells (as World keeps them), every grain of a lower-numbered cell has
   // a lower index: the scan of each row of cells starts past i.
   bool cell_ordered = true;
-  for (std::int32_t s = 0; s < n && cell_ordered; ++s) cell_ordered = csorted[s] == s;
+  for (std::int32_t s = 0; s < n && cell_ordered && !given; ++s) cell_ordered = csorted[s] == s;
   std::vector<std::vector<std::int32_t>>& local = thread_partners_;
   std::vector<std::int32_t> block_begin;
 #pragma omp parallel
@@ -53,13 +62,13 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
     }
     std::vector<std::int32_t>& out = local[t];
     std::size_t used = 0;
-    const int a0 = grid_.axis(0), a1 = grid_.axis(1), a2 = grid_.axis(2);
+    const int a0 = grid.axis(0), a1 = grid.axis(1), a2 = grid.axis(2);
     for (std::int32_t i = block_begin[t]; i < block_begin[t + 1]; ++i) {
       const Vec3 xi = x[i];
       const double ri = bound_radius[i];
       // Cells within reach of i: the pair cutoff is ri + rj + skin <= ri + rmax + skin.
       const int reach = static_cast<int>(std::ceil((ri + rmax + skin) / h));
-      const Eigen::Vector3i c = grid_.coords_of(xi);
+      const Eigen::Vector3i c = grid.coords_of(xi);
       Eigen::Vector3i lo, hi, cell;
       for (int k = 0; k < 3; ++k) lo[k] = std::max(0, c[k] - reach), hi[k] = std::min(dims[k] - 1, c[k] + reach);
       const std::size_t first = used;
@@ -70,7 +79,7 @@ void NeighborList::build(const std::vector<Vec3>& x, const std::vector<double>& 
       for (cell[a2] = lo[a2]; cell[a2] <= hi[a2]; ++cell[a2])
         for (cell[a1] = lo[a1]; cell[a1] <= hi[a1]; ++cell[a1]) {
           cell[a0] = lo[a0];
-          const int row_first = grid_.index(cell.x(), cell.y(), cell.z());
+          const int row_first = grid.index(cell.x(), cell.y(), cell.z());
           std::int32_t s0 = cstart[row_first];
           const std::int32_t s1 = cstart[row_first + hi[a0] - lo[a0] + 1];
           if (cell_ordered) s0 = std::max(s0, i + 1);

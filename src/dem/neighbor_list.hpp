@@ -19,7 +19,11 @@ namespace drumroll::dem {
 
 class NeighborList {
  public:
-  void build(const std::vector<Vec3>& x, const std::vector<double>& bound_radius, double skin);
+  // sorted_by (optional): a grid that x has just been sorted by, cell by cell (World sorts with
+  // the cell size this list would choose): the list uses it instead of building its own, and
+  // takes its slabs from the grid's cell counts instead of locating every grain again.
+  void build(const std::vector<Vec3>& x, const std::vector<double>& bound_radius, double skin,
+             const CellGrid* sorted_by = nullptr);
 
   // Upper bound on how much any pair can have closed its gap since the build; the list is
   // stale once it exceeds the skin. Displacements are measured from their common drift and
@@ -38,7 +42,6 @@ class NeighborList {
   std::vector<std::int32_t> owner;
   std::vector<std::int32_t> slab_start;  // particles of slab s: [slab_start[s], slab_start[s+1])
 
-  const CellGrid& grid() const { return grid_; }
   // Checkpoints: the positions the list was built at, which closing_bound() measures from.
   const std::vector<Vec3>& positions_at_build() const { return x_at_build_; }
   // A list read back from a checkpoint; throws std::invalid_argument unless start is a CSR index

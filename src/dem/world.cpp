@@ -162,10 +162,9 @@ bool World::contacts_stale_exact(double& pair_metric, double& wall_metric) const
 }
 
 void World::sort_particles_spatially(std::vector<std::int32_t>& old_of_new) {
-  CellGrid grid;
-  grid.build(particles_.state.x, 2.0 * particles_.max_bound_radius() + settings_.skin,
-             std::max<std::size_t>(8 * particles_.size(), 4096));
-  old_of_new = grid.sorted();  // particles in cell order
+  sort_grid_.build(particles_.state.x, 2.0 * particles_.max_bound_radius() + settings_.skin,
+                   std::max<std::size_t>(8 * particles_.size(), 4096));
+  old_of_new = sort_grid_.sorted();  // particles in cell order
   particles_.permute(old_of_new);
   ++profile_.sorts;
 }
@@ -182,7 +181,8 @@ void World::rebuild_contacts() {
   // keeps neighbours close in memory. It costs one pass over the particle arrays.
   std::vector<std::int32_t> old_of_new(n);
   std::iota(old_of_new.begin(), old_of_new.end(), 0);
-  if (n > 1) sort_particles_spatially(old_of_new);
+  const bool sorted = n > 1;
+  if (sorted) sort_particles_spatially(old_of_new);
 
   // Pair list, carrying each live contact's history over to its new entry. Every entry is
   // written once, carried or fresh, into arrays kept from the rebuild before.
@@ -192,7 +192,7 @@ void World::rebuild_contacts() {
   const NeighborList& old = previous_nlist_;
   const std::vector<ContactHistory>& old_history = previous_history_;
   const std::vector<SuperquadricWarmStart>& old_warm = previous_warm_;
-  nlist_.build(particles_.state.x, particles_.props.bound_radius, settings_.skin);
+  nlist_.build(particles_.state.x, particles_.props.bound_radius, settings_.skin, sorted ? &sort_grid_ : nullptr);
   const std::size_t entries = nlist_.entries();
   pair_history_.resize(entries);
   pair_active_.resize(entries);

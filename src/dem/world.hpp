@@ -138,6 +138,9 @@ class World {
   WorldSettings settings_;
 
   NeighborList nlist_;
+  // The grid of the last spatial sort, which the pair list is then built on; kept, so that a
+  // rebuild allocates only when it grows.
+  CellGrid sort_grid_;
   std::vector<ContactHistory> pair_history_;
   // Aligned with pair_history_: which entries hold a live contact. The spheres' pair loop reads
   // these bytes in its first pass instead of every candidate's 40-byte history (most never

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "dem/best_fit_rotation.hpp"
+#include "dem/cell_grid.hpp"
 #include "dem/neighbor_list.hpp"
 #include "scenario/random.hpp"
 #include "support/fixtures.hpp"
@@ -89,6 +90,35 @@ TEST_CASE("the neighbour list finds exactly the pairs brute force finds", "[dem]
   std::vector<double> rs;
   for (std::int32_t i : order) xs.push_back(x[i]), rs.push_back(r[i]);
   check_against_brute_force(xs, rs, skin);
+}
+
+TEST_CASE("a list built on the grid its grains were sorted by is the list built from scratch", "[dem]") {
+  // World sorts the grains by a cell grid and hands the list that grid: the list must take the
+  // same pairs and the same slabs from its cell counts as from locating every grain.
+  Random rng(11);
+  std::vector<Vec3> x;
+  std::vector<double> r;
+  for (int i = 0; i < 3000; ++i) {
+    // A gap across the longest axis leaves empty layers between two clusters.
+    const double along = i % 2 == 0 ? rng.uniform(0, 0.015) : rng.uniform(0.025, 0.04);
+    x.emplace_back(along, rng.uniform(0, 0.01), rng.uniform(0, 0.008));
+    r.push_back(rng.uniform(0.2e-3, 0.6e-3));
+  }
+  const double skin = 0.1e-3;
+  const double rmax = *std::max_element(r.begin(), r.end());
+  CellGrid g;
+  g.build(x, 2.0 * rmax + skin, std::max<std::size_t>(8 * x.size(), 4096));
+  std::vector<Vec3> xs;
+  std::vector<double> rs;
+  for (std::int32_t i : g.sorted()) xs.push_back(x[i]), rs.push_back(r[i]);
+  NeighborList scratch, on_grid;
+  scratch.build(xs, rs, skin);
+  on_grid.build(xs, rs, skin, &g);
+  CHECK(on_grid.slab_start.size() > 4);
+  CHECK(on_grid.slab_start == scratch.slab_start);
+  CHECK(on_grid.start == scratch.start);
+  CHECK(on_grid.partner == scratch.partner);
+  CHECK(on_grid.owner == scratch.owner);
 }
 
 TEST_CASE("a list read back indexes its owners as built, and a broken index is refused", "[dem]") {
